@@ -1,0 +1,34 @@
+# ressort::engine — the physics. Depends on Eigen and the standard library only.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_library(ressort_engine
+  src/energy.cpp
+  src/integrator.cpp
+  src/stability.cpp
+  src/step_status.cpp
+  src/world.cpp
+  src/dynamics.cpp
+  src/forces/gravitation.cpp
+  src/forces/springs.cpp
+  src/integrators/explicit_euler.cpp
+  src/integrators/semi_implicit_euler.cpp
+  src/integrators/stormer_verlet.cpp
+  src/integrators/leapfrog.cpp
+  src/integrators/taylor2.cpp
+  src/integrators/midpoint.cpp
+  src/integrators/heun.cpp
+  src/integrators/rk4.cpp
+  src/integrators/implicit_euler.cpp
+)
+add_library(ressort::engine ALIAS ressort_engine)
+set_target_properties(ressort_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME ressort_engine)
+target_include_directories(ressort_engine
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ressort_engine PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:ressort_warnings>)
+# Determinism: same binary and inputs give bit-identical trajectories (no fused multiply-add
+# contraction that depends on the optimizer's choices). PHYSICS.md §7.
+target_compile_options(ressort_engine PRIVATE -ffp-contract=off)
+
+install(TARGETS ressort_engine EXPORT ressortTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

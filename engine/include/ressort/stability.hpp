@@ -1,0 +1,29 @@
+#pragma once
+/// \file
+/// The largest angular frequency of a network and the stable step it allows (PHYSICS.md §4).
+
+#include <optional>
+
+#include "ressort/integrator.hpp"
+#include "ressort/model.hpp"
+
+namespace ressort {
+
+/// Estimates of ω_max = √λ_max(M⁻¹K) for the network linearized at positions x, rad/s.
+struct OmegaMax {
+  double power_iteration = 0.0;  ///< Rayleigh quotient after power iteration (a lower bound), rad/s
+  double bound = 0.0;            ///< Gershgorin-type bound √(2 max_i Σ_j k_ij / m_i), rad/s
+  int iterations = 0;            ///< power iterations used
+};
+
+/// ω_max of the free particles of `model` at positions `x` (3×N, m). Springs are linearized at
+/// their rest length (stiffness k u uᵀ); pairwise gravitation adds its tidal stiffness.
+OmegaMax estimate_omega_max(const Model& model, const Eigen::Matrix3Xd& x,
+                            int max_iterations = 500);
+
+/// Largest stable step for `integrator` on an undamped linear oscillator of frequency ω, s:
+/// 2/ω (semi-implicit Euler, Störmer–Verlet, leapfrog), 2√2/ω (rk4), +∞ (implicit Euler), and
+/// nothing for explicit Euler, midpoint, Heun and taylor2, which grow at every h (PHYSICS.md §2).
+std::optional<double> stable_step(Integrator integrator, double omega);
+
+}  // namespace ressort

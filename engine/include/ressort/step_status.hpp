@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// What the blow-up guard reports after a step (ARCHITECTURE.md §6, third tier).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "ressort/integrator.hpp"
+
+namespace ressort {
+
+/// Why the last step was refused, or `ok`.
+enum class StepOutcome {
+  ok,             ///< the state is finite, bounded and its energy has not grown past the bound
+  non_finite,     ///< a position or velocity became NaN or infinite
+  out_of_bounds,  ///< a coordinate exceeded GuardSettings::max_coordinate
+  energy_growth,  ///< total energy exceeded its initial value by the allowed factor
+};
+
+/// The result of World::step. When not ok, the world keeps the last good state and refuses to
+/// step until World::set_state is called.
+struct StepStatus {
+  StepOutcome outcome = StepOutcome::ok;  ///< ok or why the step was refused
+  std::int64_t step = 0;                  ///< index of the refused step (1 = the first step)
+  double t = 0.0;                         ///< time the refused step would have reached, s
+  Integrator integrator = Integrator::semi_implicit_euler;  ///< integrator that failed
+  double dt = 0.0;                                          ///< step size used, s
+  int particle = -1;                                        ///< first offending particle, or −1
+  double energy = 0.0;              ///< total energy the refused step reached, J
+  double initial_energy = 0.0;      ///< total energy at the start, J
+  double omega_max = 0.0;           ///< ω_max of the network at its initial state, rad/s
+  std::optional<double> stable_dt;  ///< largest stable step for `integrator`, s, if any
+
+  /// True if the step was accepted.
+  bool ok() const { return outcome == StepOutcome::ok; }
+  /// One line naming the step, the time, the integrator, the cause and a stable step size.
+  std::string message() const;
+};
+
+}  // namespace ressort

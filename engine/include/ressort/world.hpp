@@ -1,0 +1,98 @@
+#pragma once
+/// \file
+/// A world steps one network: it owns the state and the integrator's work arrays, and reads a
+/// shared immutable Model.
+
+#include <memory>
+
+#include "ressort/energy.hpp"
+#include "ressort/integrator.hpp"
+#include "ressort/model.hpp"
+#include "ressort/state.hpp"
+#include "ressort/step_status.hpp"
+
+namespace ressort {
+
+/// Settings of the conjugate-gradient solve inside implicit Euler.
+struct SolverSettings {
+  double tolerance = 1e-10;   ///< relative residual |A Δv − b| / |b| at which CG stops
+  int max_iterations = 1000;  ///< CG iteration cap per step
+};
+
+/// Settings of the blow-up guard run after every step.
+struct GuardSettings {
+  bool enabled = true;           ///< false: no checks at all (benchmarks of the bare step)
+  double max_coordinate = 1e10;  ///< |x| beyond this, m, is a blow-up (MuJoCo's convention)
+  /// Blow-up when E(t) − E(0) > (energy_factor − 1) · E_scale, where E_scale is the larger of
+  /// |E(0)| and the scene's energy scale Σ ½ m |v0|² + elastic(0) + Σ m |g| D (D: bounding-box
+  /// diagonal, m) — so a scene whose initial energy is zero or negative is still guarded. ≤ 0: off.
+  double energy_factor = 10.0;
+};
+
+/// How a world integrates.
+struct WorldSettings {
+  Integrator integrator = Integrator::semi_implicit_euler;  ///< the scheme
+  double dt = 1e-3;                                         ///< step size h, s (> 0)
+  SolverSettings solver;                                    ///< implicit Euler only
+  GuardSettings guard;                                      ///< checks after each step
+};
+
+/// Counters of the implicit solver.
+struct SolverStats {
+  int last_iterations = 0;            ///< CG iterations of the last step
+  double last_error = 0.0;            ///< CG relative residual reached on the last step
+  std::int64_t total_iterations = 0;  ///< CG iterations summed over all steps
+  std::int64_t solves = 0;            ///< number of CG solves
+  std::int64_t unconverged = 0;       ///< solves that hit max_iterations before the tolerance
+};
+
+/// Steps a network. step() never throws and never leaves a non-finite value in state().
+class World {
+ public:
+  /// A world over `model` starting from `initial` (x and v 3×N with N = model.size()).
+  /// Velocities of pinned particles are set to zero.
+  World(std::shared_ptr<const Model> model, State initial, WorldSettings settings);
+  World(Model model, State initial, WorldSettings settings);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  /// Advances by one step of settings().dt and returns the guard's verdict. After a refused step
+  /// the state stays at the last good step and further calls return the same status.
+  const StepStatus& step();
+
+  /// The current state (the last accepted step).
+  const State& state() const { return state_; }
+  /// Replaces the state (e.g. after moving particles by hand), restarts multistep integrators
+  /// (Störmer–Verlet, leapfrog) from it and clears a refused step. The energy reference is kept.
+  void set_state(State state);
+
+  /// The shared model.
+  const Model& model() const { return *model_; }
+  /// The settings in use.
+  const WorldSettings& settings() const { return settings_; }
+  /// Changes the integrator; multistep integrators restart from the current state.
+  void set_integrator(Integrator integrator);
+  /// Changes the step size h, s (> 0); multistep integrators restart from the current state.
+  void set_dt(double dt);
+
+  /// Energy of the current state, J.
+  Energy energy() const { return compute_energy(*model_, state_); }
+  /// Status of the last step (ok before the first step).
+  const StepStatus& status() const { return status_; }
+  /// Implicit-solver counters (zero for the explicit integrators).
+  const SolverStats& solver_stats() const { return solver_stats_; }
+  /// ω_max of the network at its initial state, rad/s (computed on first use).
+  double omega_max() const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<const Model> model_;
+  WorldSettings settings_;
+  State state_;
+  StepStatus status_;
+  SolverStats solver_stats_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ressort

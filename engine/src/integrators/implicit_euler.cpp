@@ -1,0 +1,170 @@
+#include "integrators/implicit_euler.hpp"
+
+#include <algorithm>
+
+#include "forces/gravitation.hpp"
+#include "forces/springs.hpp"
+
+namespace ressort {
+
+ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
+  const Model& model = dyn.model();
+  const int n = model.size();
+  reduced_.assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    if (!model.is_pinned(i)) {
+      reduced_[static_cast<std::size_t>(i)] = static_cast<int>(free_.size());
+      free_.push_back(i);
+    }
+  }
+  const int nf = static_cast<int>(free_.size());
+
+  // Sparsity pattern: explicit zeros in every block that any step may write.
+  std::vector<Eigen::Triplet<double>> pattern;
+  auto add_pattern_block = [&](int bi, int bj) {
+    for (int q = 0; q < 3; ++q)
+      for (int p = 0; p < 3; ++p) pattern.emplace_back(3 * bi + p, 3 * bj + q, 0.0);
+  };
+  auto add_pattern_pair = [&](int i, int j) {
+    const int ri = reduced_[static_cast<std::size_t>(i)],
+              rj = reduced_[static_cast<std::size_t>(j)];
+    if (ri >= 0 && rj >= 0) {
+      add_pattern_block(ri, rj);
+      add_pattern_block(rj, ri);
+    }
+  };
+  for (int r = 0; r < nf; ++r) add_pattern_block(r, r);
+  for (const Spring& s : model.springs) add_pattern_pair(s.i, s.j);
+  if (model.gravitation) {
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) add_pattern_pair(i, j);
+  }
+  A_.resize(3 * nf, 3 * nf);
+  A_.setFromTriplets(pattern.begin(), pattern.end());
+  A_.makeCompressed();
+
+  // Offsets of every block, so assembly writes values without searching.
+  for (int r = 0; r < nf; ++r) diagonal_.push_back(block_offsets(r, r));
+  for (const Spring& s : model.springs) spring_couplings_.push_back(make_coupling(s.i, s.j));
+  if (model.gravitation) {
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) gravitation_couplings_.push_back(make_coupling(i, j));
+  }
+
+  force_.resize(3, n);
+  kv_.resize(3, n);
+  rhs_.resize(3 * nf);
+  dv_ = Eigen::VectorXd::Zero(3 * nf);
+}
+
+ImplicitEuler::BlockOffsets ImplicitEuler::block_offsets(int bi, int bj) const {
+  BlockOffsets o{};
+  for (int q = 0; q < 3; ++q) {
+    const int col = 3 * bj + q;
+    const int* begin = A_.innerIndexPtr() + A_.outerIndexPtr()[col];
+    const int* end = A_.innerIndexPtr() + A_.outerIndexPtr()[col + 1];
+    const int* row = std::lower_bound(begin, end, 3 * bi);
+    o.column[q] = static_cast<int>(row - A_.innerIndexPtr());
+  }
+  return o;
+}
+
+ImplicitEuler::Coupling ImplicitEuler::make_coupling(int i, int j) const {
+  Coupling c{};
+  c.i = i;
+  c.j = j;
+  const int ri = reduced_[static_cast<std::size_t>(i)], rj = reduced_[static_cast<std::size_t>(j)];
+  c.i_free = ri >= 0;
+  c.j_free = rj >= 0;
+  if (c.i_free) c.ii = block_offsets(ri, ri);
+  if (c.j_free) c.jj = block_offsets(rj, rj);
+  if (c.i_free && c.j_free) {
+    c.ij = block_offsets(ri, rj);
+    c.ji = block_offsets(rj, ri);
+  }
+  return c;
+}
+
+void ImplicitEuler::add_block(const BlockOffsets& o, const Eigen::Matrix3d& m) {
+  double* values = A_.valuePtr();
+  for (int q = 0; q < 3; ++q)
+    for (int p = 0; p < 3; ++p) values[o.column[q] + p] += m(p, q);
+}
+
+// A pair force depends on x_j − x_i and v_j − v_i only, so ∂F_i/∂x_i = −∂F_i/∂x_j. With
+// block = h ∂F_i/∂v_j + h² ∂F_i/∂x_j, A = M − h ∂F/∂v − h² ∂F/∂x gets A_ii += block, A_jj += block,
+// A_ij −= block, A_ji −= block.
+void ImplicitEuler::add_coupling(const Coupling& c, const Eigen::Matrix3d& block) {
+  if (c.i_free) add_block(c.ii, block);
+  if (c.j_free) add_block(c.jj, block);
+  if (c.i_free && c.j_free) {
+    add_block(c.ij, -block);
+    add_block(c.ji, -block);
+  }
+}
+
+void ImplicitEuler::step(const State& in, State& out, double h, const SolverSettings& settings,
+                         SolverStats& stats) {
+  const Model& model = dyn_.model();
+  if (free_.empty()) {  // everything pinned: nothing moves
+    out.x = in.x;
+    out.v = in.v;
+    return;
+  }
+  dyn_.forces(in.x, in.v, force_);
+
+  // Assemble A = M + h D + h² K (D = −∂F/∂v, K = −∂F/∂x, both symmetric positive semidefinite
+  // for springs in the clamped form) and accumulate (∂F/∂x) v for the right-hand side.
+  std::fill(A_.valuePtr(), A_.valuePtr() + A_.nonZeros(), 0.0);
+  const double drag = model.viscous_drag;
+  for (std::size_t r = 0; r < free_.size(); ++r) {
+    const double m = model.mass[free_[r]];
+    add_block(diagonal_[r], (m + h * drag) * Eigen::Matrix3d::Identity());
+  }
+  kv_.setZero();
+  for (std::size_t k = 0; k < model.springs.size(); ++k) {
+    const Spring& s = model.springs[k];
+    const forces::SpringFrame f = forces::spring_frame(in.x.col(s.i), in.x.col(s.j), s.rest_length);
+    const Eigen::Matrix3d K = forces::spring_stiffness_block(f, s);
+    const Eigen::Matrix3d D = forces::spring_damping_block(f, s);
+    add_coupling(spring_couplings_[k], h * D + (h * h) * K);
+    const Eigen::Vector3d kv = K * (in.v.col(s.j) - in.v.col(s.i));
+    kv_.col(s.i) += kv;
+    kv_.col(s.j) -= kv;
+  }
+  if (model.gravitation) {
+    for (const Coupling& c : gravitation_couplings_) {
+      const Eigen::Matrix3d J = forces::gravitation_block(
+          *model.gravitation, model.mass[c.i], model.mass[c.j], in.x.col(c.j) - in.x.col(c.i));
+      add_coupling(c, (h * h) * J);
+      const Eigen::Vector3d jv = J * (in.v.col(c.j) - in.v.col(c.i));
+      kv_.col(c.i) += jv;
+      kv_.col(c.j) -= jv;
+    }
+  }
+
+  // b = h (F + h (∂F/∂x) v) on the free particles.
+  for (std::size_t r = 0; r < free_.size(); ++r) {
+    rhs_.segment<3>(3 * static_cast<Eigen::Index>(r)) =
+        h * (force_.col(free_[r]) + h * kv_.col(free_[r]));
+  }
+
+  cg_.setTolerance(settings.tolerance);
+  cg_.setMaxIterations(settings.max_iterations);
+  cg_.compute(A_);
+  dv_ = cg_.solveWithGuess(rhs_, dv_);  // warm start: Δv changes slowly between steps
+  stats.last_iterations = static_cast<int>(cg_.iterations());
+  stats.last_error = cg_.error();
+  stats.total_iterations += cg_.iterations();
+  ++stats.solves;
+  if (cg_.info() != Eigen::Success) ++stats.unconverged;
+
+  // v' = v + Δv, x' = x + h v' (pinned particles keep v = 0).
+  out.v = in.v;
+  for (std::size_t r = 0; r < free_.size(); ++r) {
+    out.v.col(free_[r]) += dv_.segment<3>(3 * static_cast<Eigen::Index>(r));
+  }
+  out.x = in.x + h * out.v;
+}
+
+}  // namespace ressort

@@ -1,0 +1,58 @@
+#pragma once
+// Linearized backward Euler (Baraff & Witkin 1998, "Large steps in cloth simulation", eq. 15–18):
+//   (M − h ∂F/∂v − h² ∂F/∂x) Δv = h (F + h ∂F/∂x v),   v' = v + Δv,   x' = x + h v'.
+// Solved on the free particles only (pinned ones filtered out, Baraff & Witkin §5.3) with Eigen's
+// ConjugateGradient and a Jacobi preconditioner. The sparse pattern (one 3×3 block per free
+// particle and per spring or gravitating pair between free particles) is built once; each step
+// only rewrites the values in place through precomputed offsets.
+
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCore>
+#include <vector>
+
+#include "dynamics.hpp"
+#include "ressort/state.hpp"
+#include "ressort/world.hpp"
+
+namespace ressort {
+
+class ImplicitEuler {
+ public:
+  explicit ImplicitEuler(const Dynamics& dyn);
+
+  /// One step of size h from `in` into `out`; updates `stats`. CG starts from the previous Δv.
+  void step(const State& in, State& out, double h, const SolverSettings& settings,
+            SolverStats& stats);
+
+ private:
+  // Offsets into the matrix's value array of the three columns of one 3×3 block; rows of a
+  // block are contiguous within a column.
+  struct BlockOffsets {
+    int column[3];
+  };
+  BlockOffsets block_offsets(int bi, int bj) const;
+  void add_block(const BlockOffsets& o, const Eigen::Matrix3d& m);
+
+  // One coupling between two particles: the four blocks (ii, ij, ji, jj) it touches in A, or −1
+  // offsets for a pinned end.
+  struct Coupling {
+    int i, j;             // particle indices
+    bool i_free, j_free;  // which ends are unknowns
+    BlockOffsets ii, ij, ji, jj;
+  };
+  Coupling make_coupling(int i, int j) const;
+  void add_coupling(const Coupling& c, const Eigen::Matrix3d& block);
+
+  const Dynamics& dyn_;
+  std::vector<int> reduced_;  // particle → index among free particles, −1 if pinned
+  std::vector<int> free_;     // free particle indices
+  Eigen::SparseMatrix<double> A_;
+  std::vector<BlockOffsets> diagonal_;  // per free particle
+  std::vector<Coupling> spring_couplings_;
+  std::vector<Coupling> gravitation_couplings_;
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
+  Eigen::Matrix3Xd force_, kv_;  // F and (∂F/∂x) v, 3×N
+  Eigen::VectorXd rhs_, dv_;     // reduced 3·n_free vectors
+};
+
+}  // namespace ressort

@@ -1,0 +1,36 @@
+#pragma once
+// One step of each integrator: read `in`, write positions and velocities of `out`.
+// Formulas: PHYSICS.md §1 and the course's "Méthodes d'intégration numérique". No function here
+// allocates: every temporary lives in Buffers, sized once per world.
+
+#include <Eigen/Core>
+
+#include "dynamics.hpp"
+#include "ressort/state.hpp"
+
+namespace ressort {
+
+/// Work arrays of the explicit integrators (3×N each) and the history of the multistep ones.
+struct Buffers {
+  explicit Buffers(int n)
+      : a(3, n), b(3, n), c(3, n), d(3, n), xs(3, n), vs(3, n), history(3, n), next_a(3, n) {}
+  Eigen::Matrix3Xd a, b, c, d;  // stage accelerations / derivatives
+  Eigen::Matrix3Xd xs, vs;      // stage positions and velocities
+  // Störmer–Verlet keeps x(t − h), leapfrog v(t − h/2); both reuse a(t) computed at the end of
+  // the previous step. Invalid after a restart (new state, new h, new integrator).
+  Eigen::Matrix3Xd history;
+  Eigen::Matrix3Xd next_a;
+  bool history_valid = false;
+};
+
+void explicit_euler_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
+void semi_implicit_euler_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out,
+                              double h);
+void stormer_verlet_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
+void leapfrog_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
+void taylor2_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
+void midpoint_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
+void heun_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
+void rk4_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
+
+}  // namespace ressort

@@ -1,0 +1,28 @@
+#include "integrators/integrators.hpp"
+
+namespace ressort {
+
+// Course: "Méthode de leapfrog — point de vue animation 3D".
+//   start:  v(h/2) = v(0) + h/2 a(0)
+//   step:   v(t + h/2) = v(t − h/2) + h a(t);   x(t + h) = x(t) + h v(t + h/2)
+//   report: v(t + h) = v(t + h/2) + h/2 a(t + h)
+// The course writes a(t) in the last line; a(t + h) is the next step's force, so it costs nothing
+// and keeps the reported velocity second order (PHYSICS.md §1). Velocity-dependent forces
+// (damping) at t + h see the predicted velocity v(t + h/2) + h/2 a(t), O(h²) from v(t + h):
+// with v(t + h/2) alone the damped scheme would drop to first order.
+void leapfrog_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h) {
+  Eigen::Matrix3Xd& v_half = buf.history;
+  if (!buf.history_valid) {
+    dyn.acceleration(in.x, in.v, buf.next_a);
+    v_half = in.v + (0.5 * h) * buf.next_a;
+    buf.history_valid = true;
+  } else {
+    v_half += h * buf.next_a;
+  }
+  out.x = in.x + h * v_half;
+  buf.vs = v_half + (0.5 * h) * buf.next_a;
+  dyn.acceleration(out.x, buf.vs, buf.next_a);
+  out.v = v_half + (0.5 * h) * buf.next_a;
+}
+
+}  // namespace ressort

@@ -1,0 +1,28 @@
+#include "integrators/integrators.hpp"
+
+namespace ressort {
+
+// Störmer–Verlet, position form (PHYSICS.md §1): x(t+h) = 2 x(t) − x(t−h) + h² a(t), started
+// with x(−h) = x0 − h v0 + h²/2 a0. The recurrence is evaluated in its summed form,
+// Δ(t+h) = Δ(t) + h² a(t), x(t+h) = x(t) + Δ(t+h) with Δ(t) = x(t) − x(t−h), which is the same
+// scheme with far less round-off: 2x − x_prev cancels digits every step, and the error then grows
+// quadratically with the step count (Hairer, Lubich & Wanner, Geometric Numerical Integration,
+// §VIII.5). The velocity is not part of the scheme; it is reported as
+// v(t+h) = Δ(t+h)/h + h/2 a(t+h), second order, and a(t+h) is kept for the next step, so one
+// force evaluation per step. Velocity-dependent forces at t+h see the predicted velocity
+// Δ(t+h)/h + h/2 a(t), O(h²) from the true one, which keeps the scheme second order with damping.
+void stormer_verlet_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h) {
+  Eigen::Matrix3Xd& delta = buf.history;
+  if (!buf.history_valid) {
+    dyn.acceleration(in.x, in.v, buf.next_a);
+    delta = h * in.v - (0.5 * h * h) * buf.next_a;  // x0 − x(−h)
+    buf.history_valid = true;
+  }
+  delta += (h * h) * buf.next_a;  // buf.next_a holds a(t)
+  out.x = in.x + delta;
+  buf.vs = delta / h + (0.5 * h) * buf.next_a;
+  dyn.acceleration(out.x, buf.vs, buf.next_a);
+  out.v = delta / h + (0.5 * h) * buf.next_a;
+}
+
+}  // namespace ressort

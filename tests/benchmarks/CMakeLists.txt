@@ -1,0 +1,1 @@
+# benchmarks: see engine_step_bench.cpp

@@ -1,0 +1,15 @@
+add_executable(engine_tests
+  forces_test.cpp
+  integrator_names_test.cpp
+  free_fall_test.cpp
+  oscillator_test.cpp
+  stability_test.cpp
+  damped_oscillator_test.cpp
+  kepler_test.cpp
+  hanging_chain_test.cpp
+  guard_test.cpp
+  determinism_test.cpp
+)
+target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(engine_tests PRIVATE ressort::engine GTest::gtest_main ressort_warnings)
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)

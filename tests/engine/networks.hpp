@@ -1,0 +1,113 @@
+#pragma once
+// Small networks built in code for the engine tests, with their exact solutions
+// (shared PHYSICS.md §2, §3, §5).
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
+#include "ressort/ressort.hpp"
+
+namespace ressort::test {
+
+/// A world on `model` from positions x0 (velocities v0) with integrator and step h.
+inline World make_world(Model model, Eigen::Matrix3Xd x0, Eigen::Matrix3Xd v0,
+                        Integrator integrator, double h, bool guard = true) {
+  State s;
+  s.x = std::move(x0);
+  s.v = std::move(v0);
+  WorldSettings settings;
+  settings.integrator = integrator;
+  settings.dt = h;
+  settings.guard.enabled = guard;
+  return World(std::move(model), std::move(s), settings);
+}
+
+/// The oscillator of compare/scenes/oscillator.json: particle 0 pinned at the origin, particle 1
+/// of mass m on a spring (k, rest length L0, damping c) starting at (L0 + x0, 0, 0) with velocity
+/// v0 along x. ω = √(k/m). The motion stays on the x axis, where the force is linear as long as
+/// the particle does not reach the origin; L0 = 0 makes it linear at every amplitude (F = −k d),
+/// which tests that let the amplitude grow need.
+struct Oscillator {
+  double k = 100.0, m = 1.0, c = 0.0, x0 = 0.1, v0 = 0.0, L0 = 1.0;
+  double omega() const { return std::sqrt(k / m); }
+  double zeta() const { return c / (2.0 * std::sqrt(k * m)); }
+
+  World world(Integrator integrator, double h, bool guard = true) const {
+    Model model;
+    model.mass = Eigen::Vector2d(1.0, m);
+    model.pinned = {true, false};
+    model.springs.push_back({0, 1, L0, k, c});
+    Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, 2), v = Eigen::Matrix3Xd::Zero(3, 2);
+    x(0, 1) = L0 + x0;
+    v(0, 1) = v0;
+    return make_world(model, x, v, integrator, h, guard);
+  }
+  /// Exact displacement from rest and velocity at time t (PHYSICS.md §3; ζ = 0 gives §2).
+  std::pair<double, double> exact(double t) const {
+    const double w = omega(), z = zeta(), wd = w * std::sqrt(1.0 - z * z);
+    const double A = x0, B = (v0 + z * w * x0) / wd, e = std::exp(-z * w * t);
+    const double x = e * (A * std::cos(wd * t) + B * std::sin(wd * t));
+    const double v = -z * w * x + e * (-A * wd * std::sin(wd * t) + B * wd * std::cos(wd * t));
+    return {x, v};
+  }
+};
+
+/// Displacement from rest and velocity of the oscillator's moving particle.
+inline std::pair<double, double> displacement(const World& w) {
+  return {w.state().x(0, 1) - w.model().springs[0].rest_length, w.state().v(0, 1)};
+}
+
+/// Steps `world` n times; returns false if the guard refused a step.
+inline bool run(World& world, std::int64_t n) {
+  for (std::int64_t i = 0; i < n; ++i)
+    if (!world.step().ok()) return false;
+  return true;
+}
+
+/// The two-body Kepler problem of compare/scenes/kepler.json: G = 1, masses 1 and 1e-6 kg,
+/// semi-major axis a = 1 m, eccentricity e = 0.5, started at periapsis along x with the centre of
+/// mass at rest at the origin. Period T = 2π √(a³ / (G M)).
+struct Kepler {
+  double m1 = 1.0, m2 = 1e-6, a = 1.0, e = 0.5;
+  double M() const { return m1 + m2; }
+  double period() const { return 2.0 * std::numbers::pi * std::sqrt(a * a * a / M()); }
+  World world(Integrator integrator, double h) const {
+    Model model;
+    model.mass = Eigen::Vector2d(m1, m2);
+    model.gravitation = Gravitation{1.0, 0.0};
+    const double rp = a * (1.0 - e), vp = std::sqrt(M() * (1.0 + e) / (a * (1.0 - e)));
+    Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, 2), v = Eigen::Matrix3Xd::Zero(3, 2);
+    x(0, 0) = -m2 / M() * rp;
+    x(0, 1) = m1 / M() * rp;
+    v(1, 0) = -m2 / M() * vp;
+    v(1, 1) = m1 / M() * vp;
+    return make_world(model, x, v, integrator, h);
+  }
+};
+
+/// Total angular momentum Σ m x × v, kg·m²/s.
+inline Eigen::Vector3d angular_momentum(const World& w) {
+  Eigen::Vector3d L = Eigen::Vector3d::Zero();
+  for (int i = 0; i < w.model().size(); ++i) {
+    L += w.model().mass[i] * w.state().x.col(i).cross(w.state().v.col(i));
+  }
+  return L;
+}
+
+/// A vertical chain of n particles of mass m spaced L0 apart below the pinned particle 0, joined
+/// by springs (k, L0, c), under gravity (0, −g, 0), starting at rest at rest length.
+inline World hanging_chain(int n, double m, double k, double c, Integrator integrator, double h,
+                           double L0 = 0.05, double g = 9.81) {
+  Model model;
+  model.mass = Eigen::VectorXd::Constant(n, m);
+  model.pinned.assign(static_cast<std::size_t>(n), false);
+  model.pinned[0] = true;
+  model.gravity = Eigen::Vector3d(0.0, -g, 0.0);
+  Eigen::Matrix3Xd x = Eigen::Matrix3Xd::Zero(3, n);
+  for (int i = 0; i < n; ++i) x(1, i) = -L0 * i;
+  for (int i = 0; i + 1 < n; ++i) model.springs.push_back({i, i + 1, L0, k, c});
+  return make_world(model, x, Eigen::Matrix3Xd::Zero(3, n), integrator, h);
+}
+
+}  // namespace ressort::test
