@@ -25,7 +25,7 @@ TEST(DampedOscillator, ErrorShrinksAtEachOrder) {
   osc.c = 2.0;
   ASSERT_DOUBLE_EQ(osc.zeta(), 0.1);
   for (Integrator i : all_integrators()) {
-    const double h0 = i == Integrator::rk4 ? 0.04 : 0.01;
+    const double h0 = test::first_step(i);
     double sum = 0.0, previous = error_at(osc, i, h0, 2.0);
     for (int k = 1; k <= 4; ++k) {
       const double e = error_at(osc, i, h0 / std::pow(2.0, k), 2.0);

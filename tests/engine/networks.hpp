@@ -53,6 +53,15 @@ struct Oscillator {
   }
 };
 
+/// First step of an h-halving study on the oscillator (ω = 10 rad/s over T = 2 s), chosen so
+/// the error is in its asymptotic regime: first-order methods need ω² h T ≪ 1 (their error grows
+/// like e^{±ω²hT/2}), hence h0 = 1e-3 s (ω²hT = 0.2); second-order ones h0 = 1e-2 s (hω = 0.1);
+/// rk4 h0 = 0.04 s so that its smallest error (~1e-9) stays far above round-off.
+inline double first_step(Integrator i) {
+  if (i == Integrator::rk4) return 0.04;
+  return integrator_order(i) == 1 ? 1e-3 : 1e-2;
+}
+
 /// Displacement from rest and velocity of the oscillator's moving particle.
 inline std::pair<double, double> displacement(const World& w) {
   return {w.state().x(0, 1) - w.model().springs[0].rest_length, w.state().v(0, 1)};

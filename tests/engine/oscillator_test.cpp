@@ -32,14 +32,13 @@ double measured_order(const test::Oscillator& osc, Integrator integrator, double
   return sum / halvings;
 }
 
-// The scene's oscillator (k = 100 N/m, m = 1 kg, ω = 10 rad/s) over 2 s, h from 0.01 s (hω = 0.1,
-// in the asymptotic range of every method) down to 0.01/16; rk4 starts at 0.04 s so that its
-// smallest error (~1e-9) stays far above round-off. Tolerance ±0.2 (the issue's), the spread
-// expected from the next term of the error expansion at these steps.
+// The scene's oscillator (k = 100 N/m, m = 1 kg, ω = 10 rad/s) over 2 s, four halvings from
+// test::first_step. Tolerance ±0.2 (the issue's); measured: 1.02 / 1.01 / 0.98 for the Euler
+// methods, 2.00 for the second-order ones, 4.00 for rk4.
 TEST(Oscillator, GlobalOrders) {
   const test::Oscillator osc;
   for (Integrator i : all_integrators()) {
-    const double h0 = i == Integrator::rk4 ? 0.04 : 0.01;
+    const double h0 = test::first_step(i);
     const double order = measured_order(osc, i, h0, 2.0, 4);
     EXPECT_NEAR(order, integrator_order(i), 0.2) << integrator_name(i);
   }
