@@ -8,6 +8,9 @@ add_library(ressort_engine
   src/step_status.cpp
   src/world.cpp
   src/dynamics.cpp
+  src/contacts/collider.cpp
+  src/contacts/contact_solver.cpp
+  src/contacts/proximity.cpp
   src/forces/gravitation.cpp
   src/forces/springs.cpp
   src/integrators/explicit_euler.cpp

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "contacts/contact_solver.hpp"
 #include "dynamics.hpp"
 #include "integrators/implicit_euler.hpp"
 #include "integrators/integrators.hpp"
@@ -11,7 +12,13 @@
 namespace ressort {
 
 struct World::Impl {
-  Impl(const Model& model, int n) : dynamics(model), buffers(n), next{} {}
+  Impl(const Model& model, int n)
+      : dynamics(model),
+        buffers(n),
+        next{},
+        touched(static_cast<std::size_t>(n), 0),
+        reaction(Eigen::Matrix3Xd::Zero(3, n)),
+        scratch(3, n) {}
   Dynamics dynamics;
   Buffers buffers;
   std::unique_ptr<ImplicitEuler> implicit;  // built on the first implicit step only
@@ -22,6 +29,14 @@ struct World::Impl {
   Eigen::Matrix3Xd initial_x;               // where ω_max is linearized
   double t_base = 0.0;                      // t = t_base + (step − step_base) h: no drift
   std::int64_t step_base = 0;
+  // Contacts of the last step. After an accepted step `next` holds the state before it, from
+  // which the support forces are computed on demand.
+  std::vector<char> touched;  // particle had a contact in the last step
+  int contacts = 0;           // particle–collider contacts in the last step
+  bool has_previous = false;  // `next` holds the state before the last step
+  mutable bool reaction_valid = false;
+  mutable Eigen::Matrix3Xd reaction;  // support forces of the last step, N
+  mutable Eigen::Matrix3Xd scratch;   // forces, N
 };
 
 World::World(Model model, State initial, WorldSettings settings)
@@ -66,6 +81,8 @@ void World::set_state(State state) {
   impl_->buffers.history_valid = false;
   impl_->t_base = state_.t;
   impl_->step_base = state_.step;
+  impl_->has_previous = false;
+  impl_->reaction_valid = false;
   status_ = StepStatus{};
 }
 
@@ -87,6 +104,43 @@ double World::omega_max() const {
     impl_->omega_max = estimate_omega_max(*model_, impl_->initial_x).power_iteration;
   }
   return impl_->omega_max;
+}
+
+// The support force is what the applied forces do not explain of the motion over the step:
+// R_i = m_i (v_i(t+h) − v_i(t))/h − F_i(x(t), v(t)) on the particles that touched a collider. At
+// rest it is exactly −F_i (course: P + R = 0), whatever the integrator, explicit or implicit.
+const Eigen::Matrix3Xd& World::contact_forces() const {
+  if (impl_->reaction_valid) return impl_->reaction;
+  impl_->reaction.setZero();
+  if (impl_->has_previous && impl_->contacts > 0) {
+    const State& before = impl_->next;
+    impl_->dynamics.forces(before.x, before.v, impl_->scratch);
+    const double h = state_.t - before.t;
+    for (int i = 0; i < model_->size(); ++i) {
+      if (!impl_->touched[static_cast<std::size_t>(i)]) continue;
+      impl_->reaction.col(i) =
+          model_->mass[i] * (state_.v.col(i) - before.v.col(i)) / h - impl_->scratch.col(i);
+    }
+  }
+  impl_->reaction_valid = true;
+  return impl_->reaction;
+}
+
+int World::contact_count() const { return impl_->contacts; }
+
+Residual World::residual() const {
+  const Eigen::Matrix3Xd& reaction = contact_forces();
+  impl_->dynamics.forces(state_.x, state_.v, impl_->scratch);
+  const double g =
+      model_->gravity && model_->gravity->norm() > 0.0 ? model_->gravity->norm() : 9.81;
+  Residual r;
+  for (int i = 0; i < model_->size(); ++i) {
+    if (model_->is_pinned(i)) continue;
+    const double net = (impl_->scratch.col(i) + reaction.col(i)).norm();
+    r.force = std::max(r.force, net / (model_->mass[i] * g));
+    r.speed = std::max(r.speed, state_.v.col(i).norm() / g);
+  }
+  return r;
 }
 
 const StepStatus& World::step() {
@@ -130,6 +184,18 @@ const StepStatus& World::step() {
   next.step = state_.step + 1;
   next.t = impl_->t_base + static_cast<double>(next.step - impl_->step_base) * h;
 
+  // Supports: a projection of the predicted state (contacts/contact_solver.hpp). It changes the
+  // state behind the back of Störmer–Verlet and leapfrog, which then restart from [x, v].
+  if (!model_->colliders.empty()) {
+    const bool implicit = settings_.integrator == Integrator::implicit_euler;
+    impl_->contacts = contacts::resolve_contacts(*model_, state_, next, h, impl_->touched);
+    if (impl_->contacts > 0) buf.history_valid = false;
+    if (impl_->contacts > 0 && implicit) {
+      impl_->implicit->resolve_with_fixed(impl_->touched, state_, next, h, settings_.solver,
+                                          solver_stats_);
+    }
+  }
+
   // Blow-up guard (ARCHITECTURE.md §6): the refused state never becomes state().
   const GuardSettings& guard = settings_.guard;
   if (guard.enabled) {
@@ -165,6 +231,8 @@ const StepStatus& World::step() {
     }
   }
   std::swap(state_, next);
+  impl_->has_previous = true;
+  impl_->reaction_valid = false;
   return status_;
 }
 

@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include "ressort/collider.hpp"
+
 namespace ressort {
 
 /// A Hooke spring with axial damping between particles i and j (course: "force de rappel").
@@ -46,6 +48,7 @@ struct Model {
   double viscous_drag = 0.0;  ///< ν, N·s/m; force −ν v_i on every particle (0 = off)
   std::optional<Gravitation> gravitation;      ///< pairwise gravitation; absent = off
   std::vector<ConstantForce> constant_forces;  ///< constant loads; empty = off
+  std::vector<Collider> colliders;  ///< supports with friction; empty = no contact term at all
 
   /// Number of particles.
   int size() const { return static_cast<int>(mass.size()); }

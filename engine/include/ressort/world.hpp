@@ -46,6 +46,15 @@ struct SolverStats {
   std::int64_t unconverged = 0;       ///< solves that hit max_iterations before the tolerance
 };
 
+/// How far a state is from static equilibrium, dimensionless.
+struct Residual {
+  /// max over free particles of |F_i + R_i| / (m_i g): applied plus support forces, relative to
+  /// the particle's weight (g = |gravity|, or 9.81 m/s² in a scene without gravity).
+  double force = 0.0;
+  /// max over free particles of |v_i| / (g · 1 s).
+  double speed = 0.0;
+};
+
 /// Steps a network. step() never throws and never leaves a non-finite value in state().
 class World {
  public:
@@ -84,6 +93,14 @@ class World {
   const SolverStats& solver_stats() const { return solver_stats_; }
   /// ω_max of the network at its initial state, rad/s (computed on first use).
   double omega_max() const;
+
+  /// Forces the colliders exerted on each particle during the last step (normal reaction and
+  /// friction), N, 3×N; zero without colliders.
+  const Eigen::Matrix3Xd& contact_forces() const;
+  /// Particle–collider contacts in the last step.
+  int contact_count() const;
+  /// Distance from equilibrium of the current state (one force evaluation).
+  Residual residual() const;
 
  private:
   struct Impl;

@@ -55,6 +55,54 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
   kv_.resize(3, n);
   rhs_.resize(3 * nf);
   dv_ = Eigen::VectorXd::Zero(3 * nf);
+  prescribed_.resize(3 * nf);
+  constrained_rhs_.resize(3 * nf);
+  fixed_dof_.assign(static_cast<std::size_t>(3 * nf), 0);
+}
+
+void ImplicitEuler::solve(const Eigen::VectorXd& rhs, const SolverSettings& settings,
+                          SolverStats& stats) {
+  cg_.setTolerance(settings.tolerance);
+  cg_.setMaxIterations(settings.max_iterations);
+  cg_.compute(A_);
+  dv_ = cg_.solveWithGuess(rhs, dv_);  // warm start: Δv changes slowly between steps
+  stats.last_iterations = static_cast<int>(cg_.iterations());
+  stats.last_error = cg_.error();
+  stats.total_iterations += cg_.iterations();
+  ++stats.solves;
+  if (cg_.info() != Eigen::Success) ++stats.unconverged;
+}
+
+void ImplicitEuler::resolve_with_fixed(const std::vector<char>& fixed, const State& in, State& out,
+                                       double h, const SolverSettings& settings,
+                                       SolverStats& stats) {
+  // Prescribed Δv on the fixed particles, zero elsewhere.
+  prescribed_.setZero();
+  for (std::size_t r = 0; r < free_.size(); ++r) {
+    const int p = free_[r];
+    const char f = fixed[static_cast<std::size_t>(p)];
+    for (int k = 0; k < 3; ++k) fixed_dof_[3 * r + static_cast<std::size_t>(k)] = f;
+    if (f) prescribed_.segment<3>(3 * static_cast<Eigen::Index>(r)) = out.v.col(p) - in.v.col(p);
+  }
+  // Symmetric elimination: b_free −= A_free,fixed Δv_fixed; then rows and columns of the fixed
+  // unknowns become the identity with right-hand side Δv_fixed, so CG returns them unchanged.
+  constrained_rhs_ = rhs_ - A_ * prescribed_;
+  for (Eigen::Index col = 0; col < A_.outerSize(); ++col) {
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A_, col); it; ++it) {
+      if (fixed_dof_[static_cast<std::size_t>(it.row())] ||
+          fixed_dof_[static_cast<std::size_t>(col)]) {
+        it.valueRef() = it.row() == col ? 1.0 : 0.0;
+      }
+    }
+    if (fixed_dof_[static_cast<std::size_t>(col)]) constrained_rhs_[col] = prescribed_[col];
+  }
+  solve(constrained_rhs_, settings, stats);
+  for (std::size_t r = 0; r < free_.size(); ++r) {
+    const int p = free_[r];
+    if (fixed[static_cast<std::size_t>(p)]) continue;
+    out.v.col(p) = in.v.col(p) + dv_.segment<3>(3 * static_cast<Eigen::Index>(r));
+    out.x.col(p) = in.x.col(p) + h * out.v.col(p);
+  }
 }
 
 ImplicitEuler::BlockOffsets ImplicitEuler::block_offsets(int bi, int bj) const {
@@ -149,15 +197,7 @@ void ImplicitEuler::step(const State& in, State& out, double h, const SolverSett
         h * (force_.col(free_[r]) + h * kv_.col(free_[r]));
   }
 
-  cg_.setTolerance(settings.tolerance);
-  cg_.setMaxIterations(settings.max_iterations);
-  cg_.compute(A_);
-  dv_ = cg_.solveWithGuess(rhs_, dv_);  // warm start: Δv changes slowly between steps
-  stats.last_iterations = static_cast<int>(cg_.iterations());
-  stats.last_error = cg_.error();
-  stats.total_iterations += cg_.iterations();
-  ++stats.solves;
-  if (cg_.info() != Eigen::Success) ++stats.unconverged;
+  solve(rhs_, settings, stats);
 
   // v' = v + Δv, x' = x + h v' (pinned particles keep v = 0).
   out.v = in.v;

@@ -24,6 +24,14 @@ class ImplicitEuler {
   void step(const State& in, State& out, double h, const SolverSettings& settings,
             SolverStats& stats);
 
+  /// Solves the last step again with the velocities of the particles flagged in `fixed` held at
+  /// their values in `out` (the contact-resolved ones), as Dirichlet conditions on the same
+  /// system: the other particles then feel the supports through the springs within the step,
+  /// as Baraff & Witkin's constrained solve does (§5.3), instead of after it. Updates their
+  /// velocities and positions in `out`.
+  void resolve_with_fixed(const std::vector<char>& fixed, const State& in, State& out, double h,
+                          const SolverSettings& settings, SolverStats& stats);
+
  private:
   // Offsets into the matrix's value array of the three columns of one 3×3 block; rows of a
   // block are contiguous within a column.
@@ -51,8 +59,11 @@ class ImplicitEuler {
   std::vector<Coupling> spring_couplings_;
   std::vector<Coupling> gravitation_couplings_;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
-  Eigen::Matrix3Xd force_, kv_;  // F and (∂F/∂x) v, 3×N
-  Eigen::VectorXd rhs_, dv_;     // reduced 3·n_free vectors
+  Eigen::Matrix3Xd force_, kv_;                   // F and (∂F/∂x) v, 3×N
+  Eigen::VectorXd rhs_, dv_;                      // reduced 3·n_free vectors
+  Eigen::VectorXd prescribed_, constrained_rhs_;  // for resolve_with_fixed
+  std::vector<char> fixed_dof_;                   // per reduced degree of freedom
+  void solve(const Eigen::VectorXd& rhs, const SolverSettings& settings, SolverStats& stats);
 };
 
 }  // namespace ressort

@@ -1,0 +1,75 @@
+#include "contacts/contact_solver.hpp"
+
+#include <array>
+
+#include "contacts/proximity.hpp"
+
+namespace ressort::contacts {
+
+namespace {
+// The colliders one particle touched in this step, and whether it pressed into each.
+struct Touch {
+  const Collider* collider;
+  bool pressing;
+};
+constexpr std::size_t kMaxTouches = 8;
+// A particle this close to a surface (m) counts as resting on it: contact resolution leaves
+// particles on the surface up to round-off (~1e-16 of the coordinates).
+constexpr double kTouching = 1e-9;
+}  // namespace
+
+int resolve_contacts(const Model& model, const State& in, State& out, double h,
+                     std::vector<char>& touched_particles) {
+  int contacts = 0;
+  for (int i = 0; i < model.size(); ++i) {
+    if (model.is_pinned(i)) continue;
+    std::array<Touch, kMaxTouches> touched{};
+    std::size_t count = 0;
+    // Velocities, one collider after the other (a corner sees the floor, then the wall).
+    for (const Collider& c : model.colliders) {
+      // In contact: the predicted position is on or inside the collider, or the particle rested
+      // on it at the start of the step and the predicted velocity presses into it (an integrator
+      // that moves positions with the old velocity, like explicit Euler, would otherwise see a
+      // sliding particle leave the surface every other step).
+      Proximity p = proximity(c, out.x.col(i), out.t);
+      const Eigen::Vector3d v_pred = out.v.col(i) - c.velocity;  // ṽ, relative to the collider
+      if (p.distance > 0.0) {
+        const Proximity start = proximity(c, in.x.col(i), in.t);
+        if (start.distance > kTouching || v_pred.dot(start.normal) >= 0.0) continue;
+        p = start;
+      }
+      const Eigen::Vector3d& n = p.normal;
+      const Surface& s = c.surface;
+      const double vn_pred = v_pred.dot(n);
+      const double vn_before = (in.v.col(i) - c.velocity).dot(n);
+      // Normal: bounce from the approach speed before the step; never pull towards the surface.
+      const double vn = std::max(s.restitution * std::max(0.0, -vn_before), vn_pred);
+      const double impulse = vn - vn_pred;  // Δ_n ≥ 0, per unit mass
+      // Friction: stick inside the static cone, otherwise lose μd Δ_n of tangential speed.
+      Eigen::Vector3d vt = v_pred - vn_pred * n;
+      const double speed_t = vt.norm();
+      if (speed_t <= s.static_friction * impulse) {
+        vt.setZero();
+      } else {
+        vt *= 1.0 - s.dynamic_friction * impulse / speed_t;
+      }
+      out.v.col(i) = c.velocity + vn * n + vt;
+      if (count < kMaxTouches) touched[count++] = {&c, vn_pred < 0.0};
+      ++contacts;
+    }
+    touched_particles[static_cast<std::size_t>(i)] = count > 0;
+    if (count == 0) continue;
+    // Position: semi-implicit Euler from the start of the step with the corrected velocity, so a
+    // sticking particle does not move at all; then onto the surface of every collider it pressed
+    // into (it reached it during the step) and out of any it is still inside.
+    Eigen::Vector3d x = in.x.col(i) + h * out.v.col(i);
+    for (std::size_t k = 0; k < count; ++k) {
+      const Proximity q = proximity(*touched[k].collider, x, out.t);
+      if (touched[k].pressing || q.distance < 0.0) x -= q.distance * q.normal;
+    }
+    out.x.col(i) = x;
+  }
+  return contacts;
+}
+
+}  // namespace ressort::contacts

@@ -1,0 +1,123 @@
+// Whole bodies on supports: a jelly block on an incline sticks or slides at the single block's
+// threshold, a cloth drapes over a sphere and comes to rest outside it.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "contact_networks.hpp"
+
+namespace ressort {
+namespace {
+
+using test::kGravity;
+
+// A 2×2×2 jelly: the 8 corners of a 0.1 m cube (0.125 kg each), every pair joined (12 edges, 12
+// face and 4 body diagonals, k = 5000 N/m, c = 5 N·s/m), with its bottom face on incline(alpha),
+// placed at rest in its settled shape: released at rest length it would fall into its own springs,
+// and that loading transient is what a test of the static threshold must leave out (see below).
+World placed_jelly(double alpha, Surface surface, Integrator integrator) {
+  const double side = 0.1;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(-alpha, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  Model model;
+  model.mass = Eigen::VectorXd::Constant(8, 0.125);
+  model.gravity = Eigen::Vector3d(0, -kGravity, 0);
+  Eigen::Matrix3Xd x(3, 8);
+  for (int k = 0; k < 8; ++k)
+    x.col(k) = R * (side * Eigen::Vector3d(k & 1, (k >> 1) & 1, (k >> 2) & 1));
+  for (int a = 0; a < 8; ++a)
+    for (int b = a + 1; b < 8; ++b)
+      model.springs.push_back({a, b, (x.col(b) - x.col(a)).norm(), 5000.0, 5.0});
+  // Placement: settle for 2 s with μd = μs, so that contacts which reach the edge of the static
+  // cone while the block takes its weight slip at the static limit and stop again, instead of
+  // dropping to μd and never recovering (a 2×2 base has only two rows of contacts: once the
+  // front row slides at μd, the back row alone cannot hold the block).
+  Model settling = model;
+  settling.colliders.push_back(Collider{incline(alpha),
+                                        {surface.static_friction, surface.static_friction, 0.0},
+                                        Eigen::Vector3d::Zero()});
+  World settle = test::make_world(settling, x, Eigen::Matrix3Xd::Zero(3, 8), integrator, 1e-3);
+  EXPECT_TRUE(test::run(settle, 2000));
+  model.colliders.push_back(Collider{incline(alpha), surface, Eigen::Vector3d::Zero()});
+  return World(std::move(model), settle.state(), settle.settings());
+}
+
+double com_travel_downhill(World& w, double alpha, double t) {
+  const Eigen::Vector3d c0 = w.state().x.rowwise().mean();
+  EXPECT_TRUE(test::run(w, std::llround(t / w.settings().dt))) << w.status().message();
+  return (w.state().x.rowwise().mean() - c0).dot(test::downhill(alpha));
+}
+
+// 0.5° either side of arctan μs (the bound). Held: over 2 s the centre of mass moves less
+// than 1 µm (the settled block only creeps by round-off of its contacts); sliding: it travels at
+// least half of the rigid block's ½ g (sin α − μd cos α) t².
+// Not implicit-euler: its stick/slide decision is taken on the unconstrained solve, where the
+// contacts' neighbours fall through the support; measured, it holds the jelly only up to
+// α_max − 1.0° (slides at −0.5°). Open: a constrained (active-set) friction solve.
+TEST(ContactBodies, JellyBlockSticksAndSlidesAtTheSingleBlockThreshold) {
+  const double mu_s = 0.5, mu_d = 0.3, t = 2.0;
+  const double alpha_max = std::atan(mu_s);
+  for (Integrator i :
+       {Integrator::semi_implicit_euler, Integrator::stormer_verlet, Integrator::leapfrog,
+        Integrator::taylor2, Integrator::midpoint, Integrator::heun, Integrator::rk4}) {
+    const double below = alpha_max - test::degrees(0.5), above = alpha_max + test::degrees(0.5);
+    World held = placed_jelly(below, {mu_s, mu_d, 0.0}, i);
+    EXPECT_LT(std::abs(com_travel_downhill(held, below, t)), 1e-6) << integrator_name(i);
+
+    World slid = placed_jelly(above, {mu_s, mu_d, 0.0}, i);
+    const double rigid = 0.5 * kGravity * (std::sin(above) - mu_d * std::cos(above)) * t * t;
+    EXPECT_GT(com_travel_downhill(slid, above, t), 0.5 * rigid) << integrator_name(i);
+  }
+}
+
+// An 11×11 cloth (0.5 m square, 0.2 kg, structural and shear springs k = 200 N/m, c = 0.02 N·s/m,
+// light air drag ν = 0.005 N·s/m) dropped from 0.1 m above a sphere of radius 0.2 m with
+// friction: it comes to rest (residual below 1e-3 of each particle's weight, speeds below
+// 1e-3 g·1 s: the documented --until-equilibrium defaults) with no particle inside the sphere
+// (1e-12 m: the projection's round-off).
+TEST(ContactBodies, ClothDrapesOverASphereAndComesToRest) {
+  const int n = 11;
+  const double side = 0.5, spacing = side / (n - 1), radius = 0.2;
+  Model model;
+  model.mass = Eigen::VectorXd::Constant(n * n, 0.2 / (n * n));
+  model.gravity = Eigen::Vector3d(0, -kGravity, 0);
+  model.viscous_drag = 0.005;
+  model.colliders.push_back(
+      Collider{Sphere{Eigen::Vector3d::Zero(), radius}, {0.5, 0.4, 0.0}, Eigen::Vector3d::Zero()});
+  Eigen::Matrix3Xd x(3, n * n);
+  auto id = [n](int r, int c) { return r * n + c; };
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c)
+      x.col(id(r, c)) =
+          Eigen::Vector3d(c * spacing - side / 2, radius + 0.1, r * spacing - side / 2);
+  auto link = [&](int a, int b) {
+    model.springs.push_back({a, b, (x.col(b) - x.col(a)).norm(), 200.0, 0.02});
+  };
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) {
+      if (c + 1 < n) link(id(r, c), id(r, c + 1));
+      if (r + 1 < n) link(id(r, c), id(r + 1, c));
+      if (r + 1 < n && c + 1 < n) {
+        link(id(r, c), id(r + 1, c + 1));
+        link(id(r, c + 1), id(r + 1, c));
+      }
+    }
+  }
+  for (Integrator i : {Integrator::semi_implicit_euler, Integrator::implicit_euler}) {
+    World w = test::make_world(model, x, Eigen::Matrix3Xd::Zero(3, n * n), i, 1e-3);
+    bool rested = false;
+    for (int step = 0; step < 30000 && !rested; ++step) {
+      ASSERT_TRUE(w.step().ok()) << w.status().message();
+      if (step % 100 == 0) {
+        const Residual r = w.residual();
+        rested = r.force < 1e-3 && r.speed < 1e-3;
+      }
+    }
+    EXPECT_TRUE(rested) << integrator_name(i) << " t = " << w.state().t;
+    const double deepest = ((w.state().x.colwise().norm().array()) - radius).minCoeff();
+    EXPECT_GE(deepest, -1e-12) << integrator_name(i);
+    EXPECT_GT(w.contact_count(), 0);
+  }
+}
+
+}  // namespace
+}  // namespace ressort
