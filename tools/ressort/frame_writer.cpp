@@ -1,0 +1,34 @@
+#include "frame_writer.hpp"
+
+#include <fmt/format.h>
+
+namespace ressort::cli {
+
+FrameWriter::FrameWriter(const std::filesystem::path& dir)
+    : trajectory_(dir / "trajectory.csv"), energy_(dir / "energy.csv") {
+  trajectory_.write("frame,t,particle,x,y,z,vx,vy,vz\n");
+  energy_.write("t,kinetic,potential,total\n");
+}
+
+void FrameWriter::write(const State& state, const Energy& energy) {
+  // One buffer per frame: a single write call per file instead of one per number.
+  fmt::memory_buffer rows;
+  for (Eigen::Index i = 0; i < state.x.cols(); ++i) {
+    const auto x = state.x.col(i);
+    const auto v = state.v.col(i);
+    fmt::format_to(std::back_inserter(rows),
+                   "{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", frames_,
+                   state.t, i, x[0], x[1], x[2], v[0], v[1], v[2]);
+  }
+  trajectory_.write({rows.data(), rows.size()});
+  energy_.write(fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}\n", state.t, energy.kinetic,
+                            energy.potential(), energy.total()));
+  ++frames_;
+}
+
+void FrameWriter::commit() {
+  trajectory_.commit();
+  energy_.commit();
+}
+
+}  // namespace ressort::cli

@@ -1,0 +1,29 @@
+// The `ressort` command: subcommands over the engine and the scene files.
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <iostream>
+#include <string>
+
+#include "run_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Ressort: particle/spring networks, stepped by the integrators of the course",
+               "ressort"};
+  app.require_subcommand(1);
+  ressort::cli::RunOptions run_options;
+  CLI::App* run = ressort::cli::add_run_command(app, run_options);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are "errors" with exit code 0: let CLI11 print them.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    // Usage errors are bad input: one line, like scene errors.
+    std::string message = e.what();
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    std::cerr << "ressort: error: " << message << " (see ressort --help)\n";
+    return ressort::cli::exit_bad_input;
+  }
+  if (run->parsed()) return ressort::cli::run_command(run_options);
+  return ressort::cli::exit_bad_input;  // unreachable: require_subcommand(1)
+}

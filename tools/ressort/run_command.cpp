@@ -1,0 +1,183 @@
+#include "run_command.hpp"
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <optional>
+
+#include "frame_writer.hpp"
+#include "ressort/integrator.hpp"
+#include "ressort/scene/scene_loader.hpp"
+#include "ressort/world.hpp"
+
+namespace ressort::cli {
+
+namespace {
+
+/// Prints one error line on stderr and returns `code`.
+int error(int code, const std::string& message) {
+  std::cerr << "ressort: error: " << message << '\n';
+  return code;
+}
+
+/// What a run did, for the summary.
+struct RunResult {
+  std::int64_t steps = 0;                      ///< steps accepted
+  double wall_seconds = 0.0;                   ///< steady-clock time spent in World::step, s
+  double initial_energy = 0.0;                 ///< total energy at t = 0, J
+  std::vector<std::filesystem::path> outputs;  ///< files written
+  std::int64_t frames = 0;                     ///< frames written
+};
+
+/// Steps `world` for scene.step_count() steps and writes frame k at the first step whose time is
+/// ≥ k / frame_rate − 1e-9·dt (the tolerance keeps rounding in k / frame_rate from pushing a
+/// frame one step late). Frame 0 is the initial state. When dt > 1 / frame_rate several frame
+/// times fall in one step and that step is written once; the frame column counts the frames
+/// written. Stops at the first refused step.
+RunResult simulate(const Scene& scene, World& world, const std::filesystem::path& out) {
+  std::filesystem::create_directories(out);
+  FrameWriter writer(out);
+  RunResult result;
+  result.initial_energy = world.energy().total();
+
+  // The largest k whose frame time k / frame_rate has been reached at time t.
+  const double tolerance = 1e-9 * scene.settings.dt;
+  const auto frame_index = [&](double t) { return std::floor((t + tolerance) * scene.frame_rate); };
+  double last_frame = frame_index(world.state().t);
+  writer.write(world.state(), world.energy());
+  const std::int64_t steps = scene.step_count();
+  // The clock runs only around the stepping, between frames, not around the CSV formatting.
+  auto start = std::chrono::steady_clock::now();
+  for (std::int64_t n = 0; n < steps; ++n) {
+    if (!world.step().ok()) break;
+    ++result.steps;
+    const double frame = frame_index(world.state().t);
+    if (frame > last_frame) {
+      result.wall_seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      writer.write(world.state(), world.energy());
+      last_frame = frame;
+      start = std::chrono::steady_clock::now();
+    }
+  }
+  result.wall_seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  // Also after a blow-up: the frames before it are good (the world keeps its last good state).
+  writer.commit();
+  result.outputs = writer.paths();
+  result.frames = writer.frames();
+  return result;
+}
+
+/// The summary on stdout.
+void print_summary(const Scene& scene, const World& world, const RunResult& result) {
+  const WorldSettings& settings = world.settings();
+  fmt::print("scene       {} ({})\n", scene.name, scene.source.string());
+  fmt::print("integrator  {}, dt = {:g} s\n", integrator_name(settings.integrator), settings.dt);
+  fmt::print("steps       {} of {}, t = 0 to {:g} s, {} frames\n", result.steps, scene.step_count(),
+             world.state().t, result.frames);
+  fmt::print(
+      "wall time   {:.3f} ms stepping ({:.3g} us/step)\n", 1e3 * result.wall_seconds,
+      result.steps > 0 ? 1e6 * result.wall_seconds / static_cast<double>(result.steps) : 0.0);
+  if (settings.integrator == Integrator::implicit_euler) {
+    const SolverStats& cg = world.solver_stats();
+    fmt::print("CG          {} iterations in {} solves ({} unconverged)\n", cg.total_iterations,
+               cg.solves, cg.unconverged);
+  }
+  fmt::print("energy      {:.9g} J initial, {:.9g} J final\n", result.initial_energy,
+             world.energy().total());
+  for (std::size_t k = 0; k < result.outputs.size(); ++k) {
+    fmt::print("{:<12}{}\n", k == 0 ? "wrote" : "", result.outputs[k].string());
+  }
+}
+
+}  // namespace
+
+CLI::App* add_run_command(CLI::App& app, RunOptions& options) {
+  CLI::App* run = app.add_subcommand("run", "Simulate a scene file and write CSV outputs");
+  run->add_option("SCENE", options.scene, "Scene file (JSON), e.g. compare/scenes/oscillator.json")
+      ->type_name("");
+  run->add_option("--integrator", options.integrator, "Integrator (see --list-integrators)")
+      ->type_name("NAME");
+  run->add_option("--dt", options.dt, "Time step, s")->type_name("H");
+  run->add_option("--duration", options.duration, "Simulated time, s")->type_name("T");
+  run->add_option("--frame-rate", options.frame_rate, "Output frames per simulated second")
+      ->type_name("F");
+  // allow_extra_args(false): one value per --set, so `--set A=1 scene.json` keeps the scene.
+  run->add_option(
+         "--set", options.sets,
+         "Override a scene value: JSON pointer = JSON value, e.g. /springs/0/stiffness=400")
+      ->type_name("POINTER=VALUE")
+      ->allow_extra_args(false);
+  run->add_option("--out", options.out, "Output directory (default: out/<scene stem>)")
+      ->type_name("DIR");
+  run->add_flag("--list-integrators", options.list_integrators,
+                "Print the integrator names, one per line, and exit");
+  return run;
+}
+
+std::vector<std::string> run_overrides(const RunOptions& options) {
+  std::vector<std::string> overrides = options.sets;
+  const auto sugar = [&](const char* pointer, const std::string& value) {
+    if (!value.empty()) overrides.push_back(std::string(pointer) + "=" + value);
+  };
+  sugar("/integrator", options.integrator);
+  sugar("/dt", options.dt);
+  sugar("/duration", options.duration);
+  sugar("/frame_rate", options.frame_rate);
+  return overrides;
+}
+
+int run_command(const RunOptions& options) {
+  if (options.list_integrators) {
+    for (const Integrator integrator : all_integrators())
+      fmt::print("{}\n", integrator_name(integrator));
+    return exit_ok;
+  }
+  if (options.scene.empty()) {
+    return error(exit_bad_input, "run: a SCENE file is required (or use --list-integrators)");
+  }
+
+  // Everything is validated before the disk is touched: bad input leaves no directory behind.
+  std::optional<Scene> scene;
+  try {
+    scene = load_scene(options.scene, run_overrides(options));
+  } catch (const SceneError& e) {
+    return error(exit_bad_input, e.what());
+  }
+  const std::filesystem::path out = options.out.empty()
+                                        ? std::filesystem::path("out") / scene->source.stem()
+                                        : std::filesystem::path(options.out);
+  std::error_code ec;
+  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
+    return error(exit_bad_input,
+                 fmt::format("--out {}: exists and is not a directory", out.string()));
+  }
+  std::optional<World> world;
+  try {
+    world.emplace(scene->model, scene->initial, scene->settings);
+  } catch (const std::exception& e) {
+    // The loader validates what the engine needs; this is a second line of defence.
+    return error(exit_bad_input,
+                 fmt::format("{}: {}", scene->source.filename().string(), e.what()));
+  }
+
+  RunResult result;
+  try {
+    result = simulate(*scene, *world, out);
+  } catch (const std::exception& e) {
+    return error(exit_io_error,
+                 fmt::format("cannot write the outputs in {}: {}", out.string(), e.what()));
+  }
+  print_summary(*scene, *world, result);
+  if (!world->status().ok()) {
+    std::cerr << "ressort: " << world->status().message() << '\n';
+    return exit_blow_up;
+  }
+  return exit_ok;
+}
+
+}  // namespace ressort::cli

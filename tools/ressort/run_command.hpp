@@ -1,0 +1,44 @@
+#pragma once
+/// \file
+/// `ressort run SCENE`: load a scene, step it, write trajectory.csv and energy.csv.
+
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace ressort::cli {
+
+/// Exit codes of the command.
+enum ExitCode : int {
+  exit_ok = 0,         ///< the run finished
+  exit_io_error = 1,   ///< the outputs could not be written (permissions, disk full)
+  exit_bad_input = 2,  ///< bad command line or scene; nothing was written
+  exit_blow_up = 3,    ///< the guard stopped the run; the frames before it were kept
+};
+
+/// The options of `ressort run`, as typed on the command line.
+struct RunOptions {
+  std::string scene;              ///< the scene file
+  std::string integrator;         ///< --integrator: sugar for --set /integrator=NAME
+  std::string dt;                 ///< --dt: sugar for --set /dt=H (s)
+  std::string duration;           ///< --duration: sugar for --set /duration=T (s)
+  std::string frame_rate;         ///< --frame-rate: sugar for --set /frame_rate=F (1/s)
+  std::vector<std::string> sets;  ///< --set POINTER=VALUE, in order
+  std::string out;                ///< --out: output directory, default out/<scene stem>
+  bool list_integrators = false;  ///< --list-integrators: print the names and exit
+};
+
+/// Adds the `run` subcommand to `app`, filling `options` when it is parsed.
+CLI::App* add_run_command(CLI::App& app, RunOptions& options);
+
+/// Runs the command and returns its ExitCode; messages go to stdout and stderr.
+int run_command(const RunOptions& options);
+
+/// The overrides a run applies: every --set in order, then the named options (so a named
+/// option wins over a --set of the same key).
+std::vector<std::string> run_overrides(const RunOptions& options);
+
+}  // namespace ressort::cli
