@@ -1,5 +1,5 @@
 # Scene loader tests, and the shipped scenes checked against the published JSON Schema.
-add_executable(scene_tests scene_loader_test.cpp)
+add_executable(scene_tests scene_loader_test.cpp scene_colliders_test.cpp)
 target_link_libraries(scene_tests PRIVATE ressort::scene GTest::gtest_main ressort_warnings)
 target_compile_definitions(scene_tests PRIVATE
   RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}"

@@ -29,14 +29,35 @@ struct RunResult {
   double initial_energy = 0.0;                 ///< total energy at t = 0, J
   std::vector<std::filesystem::path> outputs;  ///< files written
   std::int64_t frames = 0;                     ///< frames written
+  std::optional<double> equilibrium_time;      ///< s, when --until-equilibrium was met
+  Residual residual;                           ///< at the end of the run
 };
+
+/// g of the equilibrium criterion, m/s²: the scene's gravity, or standard gravity without one.
+double reference_gravity(const Model& model) {
+  return model.gravity && model.gravity->norm() > 0.0 ? model.gravity->norm() : 9.81;
+}
+
+/// Static equilibrium (course: "équilibre"): every free particle's speed below tol·g·(1 s) and
+/// its net force, support reactions included, below tol·m·g. The speed test is a pass over the
+/// velocities; only when it holds is the force residual (one force evaluation) computed.
+bool at_equilibrium(const World& world, double tol) {
+  const Model& model = world.model();
+  const double limit = tol * reference_gravity(model);
+  for (int i = 0; i < model.size(); ++i) {
+    if (!model.is_pinned(i) && world.state().v.col(i).norm() >= limit) return false;
+  }
+  const Residual r = world.residual();
+  return r.force < tol && r.speed < tol;
+}
 
 /// Steps `world` for scene.step_count() steps and writes frame k at the first step whose time is
 /// ≥ k / frame_rate − 1e-9·dt (the tolerance keeps rounding in k / frame_rate from pushing a
 /// frame one step late). Frame 0 is the initial state. When dt > 1 / frame_rate several frame
 /// times fall in one step and that step is written once; the frame column counts the frames
 /// written. Stops at the first refused step.
-RunResult simulate(const Scene& scene, World& world, const std::filesystem::path& out) {
+RunResult simulate(const Scene& scene, World& world, const std::filesystem::path& out,
+                   std::optional<double> equilibrium_tolerance) {
   std::filesystem::create_directories(out);
   FrameWriter writer(out);
   RunResult result;
@@ -54,26 +75,31 @@ RunResult simulate(const Scene& scene, World& world, const std::filesystem::path
     if (!world.step().ok()) break;
     ++result.steps;
     const double frame = frame_index(world.state().t);
-    if (frame > last_frame) {
+    const bool rested = equilibrium_tolerance && at_equilibrium(world, *equilibrium_tolerance);
+    if (rested) result.equilibrium_time = world.state().t;
+    if (frame > last_frame || rested) {
       result.wall_seconds +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       writer.write(world.state(), world.energy());
       last_frame = frame;
       start = std::chrono::steady_clock::now();
     }
+    if (rested) break;  // the resting state is the last frame
   }
   result.wall_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // Also after a blow-up: the frames before it are good (the world keeps its last good state).
   writer.commit();
+  result.residual = world.residual();
   result.outputs = writer.paths();
   result.frames = writer.frames();
   return result;
 }
 
 /// The summary on stdout.
-void print_summary(const Scene& scene, const World& world, const RunResult& result) {
+void print_summary(const Scene& scene, const World& world, const RunResult& result,
+                   std::optional<double> tolerance) {
   const WorldSettings& settings = world.settings();
   fmt::print("scene       {} ({})\n", scene.name, scene.source.string());
   fmt::print("integrator  {}, dt = {:g} s\n", integrator_name(settings.integrator), settings.dt);
@@ -89,6 +115,17 @@ void print_summary(const Scene& scene, const World& world, const RunResult& resu
   }
   fmt::print("energy      {:.9g} J initial, {:.9g} J final\n", result.initial_energy,
              world.energy().total());
+  if (tolerance) {
+    if (result.equilibrium_time) {
+      fmt::print("equilibrium reached at t = {:g} s (tolerance {:g})\n", *result.equilibrium_time,
+                 *tolerance);
+    } else {
+      fmt::print(
+          "equilibrium not reached by t = {:g} s (tolerance {:g}: largest net force {:.3g} m g, "
+          "largest speed {:.3g} g·1s)\n",
+          world.state().t, *tolerance, result.residual.force, result.residual.speed);
+    }
+  }
   for (std::size_t k = 0; k < result.outputs.size(); ++k) {
     fmt::print("{:<12}{}\n", k == 0 ? "wrote" : "", result.outputs[k].string());
   }
@@ -116,6 +153,14 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& options) {
       ->type_name("DIR");
   run->add_flag("--list-integrators", options.list_integrators,
                 "Print the integrator names, one per line, and exit");
+  CLI::Option* until =
+      run->add_flag("--until-equilibrium", options.until_equilibrium,
+                    "Stop when every particle is at rest: net force < TOL m g, speed < TOL g·1s");
+  run->add_option("--tolerance", options.tolerance,
+                  "Equilibrium tolerance TOL, dimensionless, > 0 (default 1e-3)")
+      ->type_name("TOL")
+      ->check(CLI::PositiveNumber)
+      ->needs(until);
   return run;
 }
 
@@ -165,14 +210,16 @@ int run_command(const RunOptions& options) {
                  fmt::format("{}: {}", scene->source.filename().string(), e.what()));
   }
 
+  const std::optional<double> tolerance =
+      options.until_equilibrium ? std::optional<double>(options.tolerance) : std::nullopt;
   RunResult result;
   try {
-    result = simulate(*scene, *world, out);
+    result = simulate(*scene, *world, out, tolerance);
   } catch (const std::exception& e) {
     return error(exit_io_error,
                  fmt::format("cannot write the outputs in {}: {}", out.string(), e.what()));
   }
-  print_summary(*scene, *world, result);
+  print_summary(*scene, *world, result, tolerance);
   if (!world->status().ok()) {
     std::cerr << "ressort: " << world->status().message() << '\n';
     return exit_blow_up;

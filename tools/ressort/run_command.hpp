@@ -21,14 +21,16 @@ enum ExitCode : int {
 
 /// The options of `ressort run`, as typed on the command line.
 struct RunOptions {
-  std::string scene;              ///< the scene file
-  std::string integrator;         ///< --integrator: sugar for --set /integrator=NAME
-  std::string dt;                 ///< --dt: sugar for --set /dt=H (s)
-  std::string duration;           ///< --duration: sugar for --set /duration=T (s)
-  std::string frame_rate;         ///< --frame-rate: sugar for --set /frame_rate=F (1/s)
-  std::vector<std::string> sets;  ///< --set POINTER=VALUE, in order
-  std::string out;                ///< --out: output directory, default out/<scene stem>
-  bool list_integrators = false;  ///< --list-integrators: print the names and exit
+  std::string scene;               ///< the scene file
+  std::string integrator;          ///< --integrator: sugar for --set /integrator=NAME
+  std::string dt;                  ///< --dt: sugar for --set /dt=H (s)
+  std::string duration;            ///< --duration: sugar for --set /duration=T (s)
+  std::string frame_rate;          ///< --frame-rate: sugar for --set /frame_rate=F (1/s)
+  std::vector<std::string> sets;   ///< --set POINTER=VALUE, in order
+  std::string out;                 ///< --out: output directory, default out/<scene stem>
+  bool list_integrators = false;   ///< --list-integrators: print the names and exit
+  bool until_equilibrium = false;  ///< --until-equilibrium: stop once the network is at rest
+  double tolerance = 1e-3;         ///< --tolerance: equilibrium tolerance (dimensionless, > 0)
 };
 
 /// Adds the `run` subcommand to `app`, filling `options` when it is parsed.

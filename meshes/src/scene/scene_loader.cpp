@@ -1,6 +1,8 @@
 #include "ressort/scene/scene_loader.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
+#include <numbers>
 
 #include "ressort/integrator.hpp"
 #include "scene/json_file.hpp"
@@ -148,6 +150,128 @@ void read_forces(const JsonNode& root, Scene& scene) {
   }
 }
 
+/// Degrees to radians: scene files give angles in degrees, as the course does.
+double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+/// A unit vector; a zero vector cannot give a direction.
+Eigen::Vector3d direction(const JsonNode& node, std::string_view fix) {
+  const Eigen::Vector3d v = node.vector3(fix);
+  if (v.norm() == 0.0) node.fail("must not be the zero vector", fix);
+  return v.normalized();
+}
+
+/// The shape of one collider: exactly one of "plane", "incline", "sphere", "box", "capsule".
+decltype(Collider::shape) read_shape(const JsonNode& node) {
+  constexpr std::string_view shapes = "one of plane, incline, sphere, box, capsule";
+  std::optional<JsonNode> found;
+  std::string kind;
+  for (const char* key : {"plane", "incline", "sphere", "box", "capsule"}) {
+    if (auto member = node.optional_member(key)) {
+      if (found)
+        node.fail("has two shapes, " + kind + " and " + key, "give one shape per collider");
+      found = member;
+      kind = key;
+    }
+  }
+  if (!found) node.fail("has no shape", shapes);
+  const JsonNode& shape = *found;
+  if (kind == "plane") {
+    constexpr std::string_view fix =
+        "a plane {\"normal\": [nx, ny, nz], \"point\": [x, y, z] in m}";
+    shape.expect_object({"normal", "point"}, fix);
+    const Eigen::Vector3d n = direction(shape.member("normal", fix), "outward normal [nx, ny, nz]");
+    const auto point = shape.optional_member("point");
+    return plane_through(point ? point->vector3("a point of the plane in m, default the origin")
+                               : Eigen::Vector3d::Zero(),
+                         n);
+  }
+  if (kind == "incline") {
+    constexpr std::string_view fix =
+        "an incline {\"angle_deg\": α} rising towards -x about the z axis, through \"point\"";
+    shape.expect_object({"angle_deg", "point"}, fix);
+    const JsonNode angle = shape.member("angle_deg", fix);
+    const double a = angle.number("slope angle in degrees, in [0, 90), e.g. 20");
+    if (!(a >= 0.0 && a < 90.0)) angle.fail("must be in [0, 90) degrees", "e.g. 20");
+    Plane p = incline(radians(a));
+    if (const auto point = shape.optional_member("point")) {
+      p = plane_through(point->vector3("a point of the incline in m, default the origin"),
+                        p.normal);
+    }
+    return p;
+  }
+  if (kind == "sphere") {
+    constexpr std::string_view fix = "a sphere {\"center\": [x, y, z] in m, \"radius\": r in m}";
+    shape.expect_object({"center", "radius"}, fix);
+    return Sphere{shape.member("center", fix).vector3("centre [x, y, z] in m"),
+                  shape.member("radius", fix).positive("radius in m, > 0")};
+  }
+  if (kind == "box") {
+    constexpr std::string_view fix =
+        "a box {\"center\": [x, y, z], \"half_extents\": [hx, hy, hz] in m, \"rotation\": "
+        "{\"axis\": [ax, ay, az], \"angle_deg\": θ}}";
+    shape.expect_object({"center", "half_extents", "rotation"}, fix);
+    Box box;
+    box.center = shape.member("center", fix).vector3("centre [x, y, z] in m");
+    const JsonNode half = shape.member("half_extents", fix);
+    box.half_extents = half.vector3("half extents [hx, hy, hz] in m, each > 0");
+    if (!(box.half_extents.minCoeff() > 0.0)) half.fail("must all be > 0", "half extents in m");
+    if (const auto rotation = shape.optional_member("rotation")) {
+      constexpr std::string_view rfix = "a rotation {\"axis\": [ax, ay, az], \"angle_deg\": θ}";
+      rotation->expect_object({"axis", "angle_deg"}, rfix);
+      const Eigen::Vector3d axis = direction(rotation->member("axis", rfix), "rotation axis");
+      const double angle = rotation->member("angle_deg", rfix).number("rotation angle in degrees");
+      box.rotation = Eigen::AngleAxisd(radians(angle), axis).toRotationMatrix();
+    }
+    return box;
+  }
+  constexpr std::string_view fix =
+      "a capsule {\"a\": [x, y, z], \"b\": [x, y, z] in m, \"radius\": r in m}";
+  shape.expect_object({"a", "b", "radius"}, fix);
+  return Capsule{shape.member("a", fix).vector3("segment end a in m"),
+                 shape.member("b", fix).vector3("segment end b in m"),
+                 shape.member("radius", fix).positive("radius in m, > 0")};
+}
+
+/// "colliders": supports with Coulomb friction (μd ≤ μs) and restitution; absent = no contact.
+void read_colliders(const JsonNode& root, Scene& scene) {
+  const auto colliders = root.optional_member("colliders");
+  if (!colliders) return;
+  const std::size_t n = colliders->expect_array(
+      "an array of colliders {\"plane\": {...}, \"static_friction\": μs, \"dynamic_friction\": "
+      "μd}");
+  for (std::size_t k = 0; k < n; ++k) {
+    const JsonNode node = colliders->element(k);
+    node.expect_object({"plane", "incline", "sphere", "box", "capsule", "static_friction",
+                        "dynamic_friction", "restitution", "velocity"},
+                       "a collider: one shape plus optional friction, restitution, velocity");
+    Collider c;
+    c.shape = read_shape(node);
+    if (const auto mu = node.optional_member("static_friction")) {
+      c.surface.static_friction =
+          mu->non_negative("static friction coefficient μs, >= 0, default 0");
+    }
+    if (const auto mu = node.optional_member("dynamic_friction")) {
+      c.surface.dynamic_friction =
+          mu->non_negative("dynamic friction coefficient μd, >= 0, default 0");
+      // Course: sliding friction never exceeds the static limit.
+      if (c.surface.dynamic_friction > c.surface.static_friction) {
+        mu->fail(
+            "must be <= static_friction (" + scene_detail::render(c.surface.static_friction) + ")",
+            "μd <= μs: lower dynamic_friction or raise static_friction");
+      }
+    }
+    if (const auto e = node.optional_member("restitution")) {
+      constexpr std::string_view fix = "restitution e in [0, 1], default 0";
+      c.surface.restitution = e->non_negative(fix);
+      if (c.surface.restitution > 1.0) e->fail("must be <= 1 (a bounce cannot add energy)", fix);
+    }
+    if (const auto v = node.optional_member("velocity")) {
+      c.velocity = v->vector3("collider velocity [vx, vy, vz] in m/s, default 0");
+    }
+    scene.model.colliders.push_back(std::move(c));
+  }
+}
+
 /// "solver" (implicit Euler's CG) and "guard" (blow-up checks); defaults are WorldSettings'.
 void read_settings(const JsonNode& root, WorldSettings& settings) {
   if (const auto solver = root.optional_member("solver")) {
@@ -183,7 +307,7 @@ void read_settings(const JsonNode& root, WorldSettings& settings) {
 /// The whole scene from a validated-as-we-go document.
 Scene read_scene(const JsonNode& root, const std::filesystem::path& file) {
   root.expect_object({"$schema", "name", "integrator", "dt", "duration", "frame_rate", "particles",
-                      "pins", "springs", "forces", "solver", "guard"},
+                      "pins", "springs", "forces", "colliders", "solver", "guard"},
                      "a scene is an object; see the Scene format section of README.md");
   Scene scene;
   scene.source = file;
@@ -222,6 +346,7 @@ Scene read_scene(const JsonNode& root, const std::filesystem::path& file) {
   read_pins(root, scene);
   read_springs(root, scene);
   read_forces(root, scene);
+  read_colliders(root, scene);
   read_settings(root, scene.settings);
   return scene;
 }
