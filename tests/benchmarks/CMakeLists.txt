@@ -1,6 +1,7 @@
 # Google Benchmark targets: timing lives here, never in unit tests.
 find_package(benchmark REQUIRED)
 add_executable(engine_step_bench engine_step_bench.cpp)
+target_include_directories(engine_step_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
 target_link_libraries(engine_step_bench PRIVATE ressort::engine benchmark::benchmark ressort_warnings)
 # A smoke run so the benchmark cannot rot unnoticed; it asserts nothing about speed.
 add_test(NAME benchmark.engine_step.smoke

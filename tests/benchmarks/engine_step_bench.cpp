@@ -3,46 +3,24 @@
 // Run: build/bin/engine_step_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
-#include "ressort/ressort.hpp"
+#include "networks.hpp"
 
 namespace {
 
 using namespace ressort;
 
-// n×n particles spaced 1/(n−1) m in the xz plane, 1 kg in all; springs to the right and below
+// n×n particles spaced 1/(n−1) m in the xz plane (centred on the origin), 1 kg in all; springs to the right and below
 // (structural), both diagonals (shear) and two apart (bending), k = 1000 N/m, c = 0.2 N·s/m.
 // Spring damping gives mode ω the damping ratio ζ = c ω / (2k); explicit Euler needs hω < 2ζ,
 // i.e. h < c/k = 2e-4 s, so every integrator is stable at h = 1e-4 s.
 World grid_world(int n, Integrator integrator) {
-  const double spacing = 1.0 / (n - 1);
   Model model;
-  model.mass = Eigen::VectorXd::Constant(n * n, 1.0 / (n * n));
+  State state;
+  state.x = test::add_cloth_grid(model, n, 1.0, 0.0, 1.0, 1000.0, 0.2, /*bending=*/true);
+  state.v = Eigen::Matrix3Xd::Zero(3, n * n);
   model.pinned.assign(static_cast<std::size_t>(n * n), false);
   model.pinned[0] = model.pinned[static_cast<std::size_t>(n - 1)] = true;
   model.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
-  State state;
-  state.x.resize(3, n * n);
-  state.v = Eigen::Matrix3Xd::Zero(3, n * n);
-  auto id = [n](int r, int c) { return r * n + c; };
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c)
-      state.x.col(id(r, c)) = Eigen::Vector3d(c * spacing, 0.0, r * spacing);
-  auto link = [&](int a, int b) {
-    const double L0 = (state.x.col(b) - state.x.col(a)).norm();
-    model.springs.push_back({a, b, L0, 1000.0, 0.2});
-  };
-  for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) {
-      if (c + 1 < n) link(id(r, c), id(r, c + 1));
-      if (r + 1 < n) link(id(r, c), id(r + 1, c));
-      if (r + 1 < n && c + 1 < n) {
-        link(id(r, c), id(r + 1, c + 1));
-        link(id(r, c + 1), id(r + 1, c));
-      }
-      if (c + 2 < n) link(id(r, c), id(r, c + 2));
-      if (r + 2 < n) link(id(r, c), id(r + 2, c));
-    }
-  }
   WorldSettings settings;
   settings.integrator = integrator;
   settings.dt = 1e-4;

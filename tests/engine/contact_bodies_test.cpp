@@ -76,32 +76,14 @@ TEST(ContactBodies, JellyBlockSticksAndSlidesAtTheSingleBlockThreshold) {
 // (1e-12 m: the projection's round-off).
 TEST(ContactBodies, ClothDrapesOverASphereAndComesToRest) {
   const int n = 11;
-  const double side = 0.5, spacing = side / (n - 1), radius = 0.2;
+  const double side = 0.5, radius = 0.2;
   Model model;
-  model.mass = Eigen::VectorXd::Constant(n * n, 0.2 / (n * n));
+  const Eigen::Matrix3Xd x =
+      test::add_cloth_grid(model, n, side, radius + 0.1, 0.2, 200.0, 0.02, false);
   model.gravity = Eigen::Vector3d(0, -kGravity, 0);
   model.viscous_drag = 0.005;
   model.colliders.push_back(
       Collider{Sphere{Eigen::Vector3d::Zero(), radius}, {0.5, 0.4, 0.0}, Eigen::Vector3d::Zero()});
-  Eigen::Matrix3Xd x(3, n * n);
-  auto id = [n](int r, int c) { return r * n + c; };
-  for (int r = 0; r < n; ++r)
-    for (int c = 0; c < n; ++c)
-      x.col(id(r, c)) =
-          Eigen::Vector3d(c * spacing - side / 2, radius + 0.1, r * spacing - side / 2);
-  auto link = [&](int a, int b) {
-    model.springs.push_back({a, b, (x.col(b) - x.col(a)).norm(), 200.0, 0.02});
-  };
-  for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) {
-      if (c + 1 < n) link(id(r, c), id(r, c + 1));
-      if (r + 1 < n) link(id(r, c), id(r + 1, c));
-      if (r + 1 < n && c + 1 < n) {
-        link(id(r, c), id(r + 1, c + 1));
-        link(id(r, c + 1), id(r + 1, c));
-      }
-    }
-  }
   for (Integrator i : {Integrator::semi_implicit_euler, Integrator::implicit_euler}) {
     World w = test::make_world(model, x, Eigen::Matrix3Xd::Zero(3, n * n), i, 1e-3);
     bool rested = false;

@@ -119,4 +119,36 @@ inline World hanging_chain(int n, double m, double k, double c, Integrator integ
   return make_world(model, x, Eigen::Matrix3Xd::Zero(3, n), integrator, h);
 }
 
+/// An n×n cloth grid in the xz plane at height y, centred on the origin, `side` m wide, of total
+/// mass `mass` kg: structural springs to the right and below, shear springs on both diagonals of
+/// each cell and, if `bending`, springs two apart along rows and columns; every spring k N/m,
+/// c N·s/m, at rest in the flat grid. Appends the springs to `model`, sets its masses, returns
+/// the positions (3×n², particle r·n + c at row r, column c).
+inline Eigen::Matrix3Xd add_cloth_grid(Model& model, int n, double side, double y, double mass,
+                                       double k, double c, bool bending) {
+  const double spacing = side / (n - 1);
+  model.mass = Eigen::VectorXd::Constant(n * n, mass / (n * n));
+  Eigen::Matrix3Xd x(3, n * n);
+  auto id = [n](int r, int col) { return r * n + col; };
+  for (int r = 0; r < n; ++r)
+    for (int col = 0; col < n; ++col)
+      x.col(id(r, col)) = Eigen::Vector3d(col * spacing - side / 2, y, r * spacing - side / 2);
+  auto link = [&](int a, int b) {
+    model.springs.push_back({a, b, (x.col(b) - x.col(a)).norm(), k, c});
+  };
+  for (int r = 0; r < n; ++r) {
+    for (int col = 0; col < n; ++col) {
+      if (col + 1 < n) link(id(r, col), id(r, col + 1));
+      if (r + 1 < n) link(id(r, col), id(r + 1, col));
+      if (r + 1 < n && col + 1 < n) {
+        link(id(r, col), id(r + 1, col + 1));
+        link(id(r, col + 1), id(r + 1, col));
+      }
+      if (bending && col + 2 < n) link(id(r, col), id(r, col + 2));
+      if (bending && r + 2 < n) link(id(r, col), id(r + 2, col));
+    }
+  }
+  return x;
+}
+
 }  // namespace ressort::test
