@@ -190,9 +190,18 @@ TEST_F(RunCommand, BlowUpExits3AndKeepsGoodFrames) {
   const Result r =
       run(quote(oscillator) + " --integrator leapfrog --dt 0.201 --duration 10 --out result");
   EXPECT_EQ(r.exit_code, 3) << r.err;
-  EXPECT_EQ(line_count(r.err), 1u) << r.err;
-  EXPECT_EQ(r.err.rfind("ressort: unstable at step ", 0), 0u) << r.err;     // the step
-  for (const char* part : {"(t = ", "leapfrog", "stable step", "0.2 s"}) {  // time, integrator,
+  // Two lines: the warning before the run (dt above the predicted 2/ω = 0.2 s), then the
+  // guard's diagnosis.
+  ASSERT_EQ(line_count(r.err), 2u) << r.err;
+  EXPECT_EQ(r.err.rfind("ressort: warning: dt = 0.201 s exceeds the largest stable step of "
+                        "leapfrog, 0.2 s (omega_max = 10 rad/s); use dt < 0.18 s or --integrator "
+                        "implicit-euler\n",
+                        0),
+            0u)
+      << r.err;
+  const std::string diagnosis = r.err.substr(r.err.find('\n') + 1);
+  EXPECT_EQ(diagnosis.rfind("ressort: unstable at step ", 0), 0u) << r.err;  // the step
+  for (const char* part : {"(t = ", "leapfrog", "stable step", "0.2 s"}) {   // time, integrator,
     EXPECT_NE(r.err.find(part), std::string::npos) << part << " not in: " << r.err;  // stable h
   }
   for (const char* name : {"trajectory.csv", "energy.csv"}) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "run_command.hpp"
+#include "stability_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Ressort: particle/spring networks, stepped by the integrators of the course",
@@ -12,6 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   ressort::cli::RunOptions run_options;
   CLI::App* run = ressort::cli::add_run_command(app, run_options);
+  ressort::cli::StabilityOptions stability_options;
+  CLI::App* stability = ressort::cli::add_stability_command(app, stability_options);
 
   try {
     app.parse(argc, argv);
@@ -25,5 +28,6 @@ int main(int argc, char** argv) {
     return ressort::cli::exit_bad_input;
   }
   if (run->parsed()) return ressort::cli::run_command(run_options);
+  if (stability->parsed()) return ressort::cli::stability_command(stability_options);
   return ressort::cli::exit_bad_input;  // unreachable: require_subcommand(1)
 }

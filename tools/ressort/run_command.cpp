@@ -9,6 +9,7 @@
 
 #include "frame_writer.hpp"
 #include "ressort/integrator.hpp"
+#include "ressort/stability.hpp"
 #include "ressort/scene/scene_loader.hpp"
 #include "ressort/world.hpp"
 
@@ -131,6 +132,20 @@ void print_summary(const Scene& scene, const World& world, const RunResult& resu
   }
 }
 
+/// Warns on stderr, before the run starts, when dt exceeds the stable step predicted for the
+/// chosen integrator from ω_max (PHYSICS.md §4). The run still goes ahead: the guard stops it
+/// if it does blow up.
+void warn_if_unstable(const World& world) {
+  const WorldSettings& s = world.settings();
+  if (world.model().springs.empty() && !world.model().gravitation) return;
+  const std::optional<double> limit = stable_step(s.integrator, world.omega_max());
+  if (!limit || std::isinf(*limit) || s.dt <= *limit) return;
+  std::cerr << fmt::format(
+      "ressort: warning: dt = {:g} s exceeds the largest stable step of {}, {:.6g} s (omega_max = "
+      "{:.6g} rad/s); use dt < {:.3g} s or --integrator implicit-euler\n",
+      s.dt, integrator_name(s.integrator), *limit, world.omega_max(), 0.9 * *limit);
+}
+
 }  // namespace
 
 CLI::App* add_run_command(CLI::App& app, RunOptions& options) {
@@ -210,6 +225,7 @@ int run_command(const RunOptions& options) {
                  fmt::format("{}: {}", scene->source.filename().string(), e.what()));
   }
 
+  warn_if_unstable(*world);
   const std::optional<double> tolerance =
       options.until_equilibrium ? std::optional<double>(options.tolerance) : std::nullopt;
   RunResult result;

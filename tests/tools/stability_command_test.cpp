@@ -1,0 +1,65 @@
+// `ressort stability`: the measured largest stable step of semi-implicit Euler, leapfrog and rk4
+// against 2/ω_max and 2√2/ω_max on the oscillator, a chain and a cloth grid at rest (issue: within
+// 3%); explicit Euler reported unstable at every h; implicit Euler stable at the largest h.
+#include <map>
+#include <string>
+
+#include "cli_fixture.hpp"
+
+namespace {
+
+using namespace ressort_cli_test;
+
+/// stability.csv rows by integrator name: the fields after the scene column.
+std::map<std::string, std::vector<std::string>> read_study(const fs::path& csv) {
+  const std::vector<std::string> lines = read_lines(csv);
+  EXPECT_EQ(lines.at(0), "scene,integrator,omega_max,dt_predicted,dt_measured,ratio,note");
+  std::map<std::string, std::vector<std::string>> rows;
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    std::vector<std::string> f = split(lines[k], ',');
+    rows[f.at(1)] = f;
+  }
+  return rows;
+}
+
+void expect_study_matches_theory(const fs::path& csv) {
+  const auto rows = read_study(csv);
+  ASSERT_EQ(rows.size(), 9u);
+  // The bisection stops at 1% and reports the stable end, so the ratio lies in [0.99, 1] when the
+  // prediction is right; 3% is the issue's bound.
+  for (const char* name : {"semi-implicit-euler", "leapfrog", "stormer-verlet", "rk4"}) {
+    const auto& f = rows.at(name);
+    ASSERT_FALSE(f.at(5).empty()) << name;
+    EXPECT_NEAR(std::stod(f.at(5)), 1.0, 0.03) << name;
+  }
+  for (const char* name : {"explicit-euler", "midpoint", "heun", "taylor2"}) {
+    EXPECT_TRUE(rows.at(name).at(4).empty()) << name;
+    EXPECT_NE(rows.at(name).at(6).find("unstable at every h"), std::string::npos) << name;
+  }
+  EXPECT_NE(rows.at("implicit-euler").at(6).find("stable at 100x the leapfrog limit"),
+            std::string::npos);
+}
+
+// The oscillator at 1 µm from rest: the study probes the linear regime (see stability_command.cpp).
+TEST_F(RunCommand, StabilityOfTheOscillatorMatchesTheory) {
+  const Result r = ressort("stability " + quote(oscillator) +
+                           " --set '/particles/1/position=[1.000001,0,0]' --out s");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_study_matches_theory(work() / "s" / "stability.csv");
+}
+
+TEST_F(RunCommand, StabilityOfAChainAndAClothGridAtRestMatchesTheory) {
+  for (const char* name : {"chain_at_rest", "cloth_grid_at_rest"}) {
+    const fs::path scene = scenes_dir / "extreme" / (std::string(name) + ".json");
+    const Result r = ressort("stability " + quote(scene.string()) + " --out " + name);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    expect_study_matches_theory(work() / name / "stability.csv");
+  }
+}
+
+TEST_F(RunCommand, StabilityBadInput) {
+  const Result r = ressort("stability " + quote(oscillator) + " --integrators rk5 --out s");
+  expect_bad_input(r, "ressort: error: --integrators: unknown integrator \"rk5\"", work_is_empty());
+}
+
+}  // namespace
