@@ -21,18 +21,10 @@ namespace ressort::cli {
 
 namespace {
 
-// A trial: the scene from its initial state, perturbed by a deterministic displacement of 1e-6
-// of its size on every free coordinate so that every mode starts with some energy (a network
-// exactly at rest would be "stable" at any step), run for `periods` periods of the fastest mode
-// 2π/ω_max. Stable means bounded: every state finite and inside |x| < 1e10 m, and the largest
-// kinetic energy of the second half of the trial at most 4 times the largest of its first tenth.
-// Kinetic energy has no arbitrary zero, unlike the potential. A fixed bound on E/E(0) would not
-// do: semi-implicit Euler's energy swings up to E(0)/(1 − hω/2) below its limit, bounded but
-// large; that swing is reached within a period, so the first tenth (10 periods) already holds it.
-// Just above a limit the energy grows geometrically, by orders of magnitude over the trial — as
-// long as the motion stays linear: the study is meant for networks at (or near) rest, whose only
-// motion is the 1e-6 perturbation, far from any nonlinear saturation.
-bool stable_at(const Scene& scene, Integrator integrator, double h, double omega, int periods) {
+// The starting state of every trial: the scene's initial state, perturbed by a deterministic
+// displacement of 1e-6 of its size on every free coordinate so that every mode starts with some
+// energy (a network exactly at rest would be "stable" at any step).
+State perturbed_start(const Scene& scene) {
   State start = scene.initial;
   const double size =
       std::max(1.0e-3, (start.x.rowwise().maxCoeff() - start.x.rowwise().minCoeff()).norm());
@@ -44,23 +36,51 @@ bool stable_at(const Scene& scene, Integrator integrator, double h, double omega
       if (!scene.model.is_pinned(static_cast<int>(i))) start.x(r, i) += 1e-6 * size * unit;
     }
   }
+  return start;
+}
+
+/// Kinetic energies of a run: the largest over its first tenth and over its second half, J.
+struct KineticProfile {
+  bool finite = false;  // every step accepted by the guard (finite, |x| < 1e10 m)
+  double early = 0.0;
+  double late = 0.0;
+};
+
+// A run of `periods` periods of the fastest mode, 2π/ω_max, at step h (at most 2e5 steps: the
+// smallest steps of a bisection are stable anyway for every scheme with a limit).
+KineticProfile profile(const Scene& scene, Integrator integrator, double h, double omega,
+                       int periods) {
   WorldSettings settings = scene.settings;
   settings.integrator = integrator;
   settings.dt = h;
   settings.guard.enabled = true;
-  settings.guard.energy_factor = 0.0;  // the trial judges the energy itself, see above
-  World world(scene.model, start, settings);
-  // At most 2e6 steps: a tiny trial step is stable anyway for every scheme with a limit.
+  settings.guard.energy_factor = 0.0;  // judged from the kinetic energy instead, see stable_at
+  World world(scene.model, perturbed_start(scene), settings);
   const double wanted = std::ceil(periods * 2.0 * std::numbers::pi / (omega * h));
-  const auto steps = static_cast<std::int64_t>(std::min(wanted, 2e6));
-  double early = 0.0, late = 0.0;
+  const auto steps = static_cast<std::int64_t>(std::min(wanted, 2e5));
+  KineticProfile p;
   for (std::int64_t n = 0; n < steps; ++n) {
-    if (!world.step().ok()) return false;
+    if (!world.step().ok()) return p;
     const double kinetic = world.energy().kinetic;
-    if (10 * n < steps) early = std::max(early, kinetic);
-    if (2 * n >= steps) late = std::max(late, kinetic);
+    if (10 * n < steps) p.early = std::max(p.early, kinetic);
+    if (2 * n >= steps) p.late = std::max(p.late, kinetic);
   }
-  return late <= 4.0 * early;
+  p.finite = true;
+  return p;
+}
+
+// Stable means bounded: every state finite and inside |x| < 1e10 m, and the largest kinetic energy
+// of the second half of the trial at most 4 times the larger of (a) the largest of its own first
+// tenth and (b) the largest of a reference run — rk4 at 1/8 of its limit — over the same time.
+// Kinetic energy has no arbitrary zero, unlike the potential. (a) admits bounded swings: a fixed
+// bound on E/E(0) would not do, semi-implicit Euler's energy swings up to E(0)/(1 − hω/2) below
+// its limit, and that swing is reached within a period. (b) admits the physical motion: a cloth
+// that falls gains kinetic energy without being unstable. Just above a limit the energy grows
+// geometrically, by orders of magnitude over the trial.
+bool stable_at(const Scene& scene, Integrator integrator, double h, double omega, int periods,
+               double reference) {
+  const KineticProfile p = profile(scene, integrator, h, omega, periods);
+  return p.finite && p.late <= 4.0 * std::max(p.early, reference);
 }
 
 /// One row of stability.csv.
@@ -73,18 +93,28 @@ struct Row {
 
 // Bisection to 1% on a bracket [lo, hi] with lo stable and hi unstable, found by factors of 4
 // around `guess`.
-Row measure(const Scene& scene, Integrator integrator, double omega, int periods) {
+Row measure(const Scene& scene, Integrator integrator, double omega, int periods,
+            double reference) {
   Row row{integrator, stable_step(integrator, omega), std::nullopt, ""};
   const double leapfrog_limit = 2.0 / omega;
   if (row.predicted && std::isinf(*row.predicted)) {
-    // Implicit Euler: no limit to find; check the largest step of the study, 100× leapfrog's.
+    // Implicit Euler: no limit to find. Check the largest step of the study, 100× leapfrog's,
+    // over 100 steps with the blow-up guard (finite, bounded, energy never 10× its scale above
+    // the start): a trial of a few fast periods would be a step or two at such an h.
     row.predicted.reset();
     const double h = 100.0 * leapfrog_limit;
-    if (stable_at(scene, integrator, h, omega, periods)) {
+    WorldSettings settings = scene.settings;
+    settings.integrator = integrator;
+    settings.dt = h;
+    settings.guard = GuardSettings{};
+    World world(scene.model, perturbed_start(scene), settings);
+    bool ok = true;
+    for (int n = 0; n < 100 && ok; ++n) ok = world.step().ok();
+    if (ok) {
       row.measured = h;
       row.note = "unconditionally stable: stable at 100x the leapfrog limit, the largest h tried";
     } else {
-      row.note = "unstable at 100x the leapfrog limit";
+      row.note = "unstable at 100x the leapfrog limit: " + world.status().message();
     }
     return row;
   }
@@ -102,13 +132,13 @@ Row measure(const Scene& scene, Integrator integrator, double omega, int periods
   const double guess = row.predicted.value_or(leapfrog_limit);
   double lo = guess / 4.0, hi = guess * 4.0;
   int tries = 0;
-  while (!stable_at(scene, integrator, lo, omega, periods) && ++tries < 6) lo /= 4.0;
+  while (!stable_at(scene, integrator, lo, omega, periods, reference) && ++tries < 6) lo /= 4.0;
   if (tries == 6) {
     row.note = fmt::format("unstable at every h tried (down to {:.3g} s)", lo);
     return row;
   }
   tries = 0;
-  while (stable_at(scene, integrator, hi, omega, periods) && ++tries < 6) hi *= 4.0;
+  while (stable_at(scene, integrator, hi, omega, periods, reference) && ++tries < 6) hi *= 4.0;
   if (tries == 6) {
     row.measured = hi;
     row.note = fmt::format("stable at every h tried (up to {:.3g} s)", hi);
@@ -116,7 +146,7 @@ Row measure(const Scene& scene, Integrator integrator, double omega, int periods
   }
   while (hi / lo > 1.01) {
     const double mid = std::sqrt(lo * hi);
-    (stable_at(scene, integrator, mid, omega, periods) ? lo : hi) = mid;
+    (stable_at(scene, integrator, mid, omega, periods, reference) ? lo : hi) = mid;
   }
   row.measured = lo;
   if (!row.predicted) row.note = "stable only thanks to the scene's damping";
@@ -167,6 +197,11 @@ int stability_command(const StabilityOptions& options) {
           ? std::filesystem::path("out") / (scene->source.stem().string() + "_stability")
           : std::filesystem::path(options.out);
 
+  // The physical motion over a trial's duration, from rk4 well inside its limit.
+  const double rk4_step = 2.0 * std::sqrt(2.0) / omega.power_iteration / 8.0;
+  const KineticProfile ref =
+      profile(*scene, Integrator::rk4, rk4_step, omega.power_iteration, options.periods);
+  const double reference = std::max(ref.early, ref.late);
   std::vector<Row> rows;
   fmt::print(
       "scene {}: omega_max = {:.6g} rad/s (power iteration, {} iterations), bound {:.6g} rad/s\n",
@@ -174,7 +209,7 @@ int stability_command(const StabilityOptions& options) {
   fmt::print("{:<20} {:>14} {:>14} {:>8}  {}\n", "integrator", "dt_predicted", "dt_measured",
              "ratio", "note");
   for (const Integrator integrator : integrators) {
-    Row row = measure(*scene, integrator, omega.power_iteration, options.periods);
+    Row row = measure(*scene, integrator, omega.power_iteration, options.periods, reference);
     const std::string ratio =
         row.predicted && row.measured ? fmt::format("{:.4f}", *row.measured / *row.predicted) : "";
     fmt::print("{:<20} {:>14} {:>14} {:>8}  {}\n", integrator_name(integrator),
