@@ -1,2 +1,41 @@
-# ressort::compare — the same scenes in Bullet (issue: comparison harness). The shared scene suite
-# lives in compare/scenes/ and is used by tests and tools already.
+# ressort::compare — the same scene in Bullet 3.24 (deformable and classic soft-body worlds),
+# trajectory metrics against a reference, and the comparison report. This is the only target that
+# links Bullet (ARCHITECTURE.md: each outside dependency enters the build in exactly one target).
+# The shared scene suite lives in compare/scenes/ and is used by tests and tools.
+#
+# Bullet: Debian's libbullet-dev ships a double-precision build next to the float one
+# (libBullet*-float64.so, bullet-float64.pc, BulletConfig-float64.cmake). We compare against the
+# float64 build (../shared/BULLET.md): its pkg-config file carries -DBT_USE_DOUBLE_PRECISION and
+# the four libraries the soft-body worlds need. (BulletConfig-float64.cmake also lists
+# BulletInverseDynamics-float64, which libbullet-dev does not ship, so it is not used.) Linked
+# PRIVATE and kept out of the public headers: nothing that links ressort::compare sees a Bullet
+# header or the BT_USE_DOUBLE_PRECISION define, so it cannot mix float and double Bullet types.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET_FLOAT64 REQUIRED IMPORTED_TARGET bullet-float64>=3.24)
+
+add_library(ressort_compare
+  src/bullet_mode.cpp
+  src/run_spec.cpp
+  src/bullet_network.cpp
+  src/bullet_colliders.cpp
+  src/deformable_network.cpp
+  src/classic_network.cpp
+  src/classic_calibration.cpp
+  src/bullet_mapping.cpp
+  src/frame_schedule.cpp
+  src/metrics.cpp
+  src/reference.cpp
+  src/failure_monitor.cpp
+  src/comparison.cpp
+  src/report.cpp
+)
+add_library(ressort::compare ALIAS ressort_compare)
+set_target_properties(ressort_compare PROPERTIES EXPORT_NAME compare OUTPUT_NAME ressort_compare)
+target_include_directories(ressort_compare
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Imported targets' include directories are SYSTEM for their consumers, so Bullet's own warnings
+# do not trip -Werror here.
+target_link_libraries(ressort_compare
+  PUBLIC ressort::engine ressort::scene
+  PRIVATE PkgConfig::BULLET_FLOAT64 ressort_warnings)

@@ -12,3 +12,12 @@ add_executable(ressort
 )
 target_link_libraries(ressort PRIVATE ressort::scene ressort::engine CLI11::CLI11 fmt::fmt
                       ressort_warnings)
+
+# `ressort info`: mesh and scene files described as networks (ressort::meshes brings assimp).
+target_sources(ressort PRIVATE ressort/info_command.cpp)
+target_link_libraries(ressort PRIVATE ressort::meshes)
+
+# `ressort compare`: the scene in Bullet and in ressort, compared (ressort::compare brings Bullet).
+target_sources(ressort PRIVATE ressort/compare_command.cpp)
+target_link_libraries(ressort PRIVATE ressort::compare)
+target_compile_definitions(ressort PRIVATE RESSORT_PLOTS_DIR="${PROJECT_SOURCE_DIR}/tools/plots")

@@ -46,3 +46,23 @@ else()
                    "SKIP: /usr/bin/python3 has no jsonschema module (apt install python3-jsonschema)")
   set_tests_properties(scene_schema PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
 endif()
+
+# ressort::meshes: import, welding, cloth and jelly networks, tet readers, export. The shared
+# real-world meshes are read in place from ../shared/meshes (never copied); tests skip when absent.
+add_executable(mesh_tests
+  mesh_import_test.cpp
+  mesh_cloth_test.cpp
+  mesh_jelly_test.cpp
+  mesh_tet_readers_test.cpp
+  mesh_bad_files_test.cpp
+  mesh_manifest_test.cpp
+  mesh_export_test.cpp
+  mesh_scene_test.cpp
+)
+target_link_libraries(mesh_tests PRIVATE ressort::meshes ressort::scene ressort::engine
+                      GTest::gtest_main ressort_warnings)
+target_compile_definitions(mesh_tests PRIVATE
+  RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}"
+  RESSORT_MODELS_DIR="${PROJECT_SOURCE_DIR}/meshes/models"
+  RESSORT_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
+gtest_discover_tests(mesh_tests DISCOVERY_TIMEOUT 60)

@@ -7,3 +7,14 @@ target_compile_definitions(run_command_tests PRIVATE
   RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
 add_dependencies(run_command_tests ressort)
 gtest_discover_tests(run_command_tests DISCOVERY_TIMEOUT 60)
+
+# `ressort info` on mesh and scene files, and `ressort run --export-frames`.
+add_executable(info_command_tests info_command_test.cpp export_frames_test.cpp)
+target_link_libraries(info_command_tests PRIVATE GTest::gtest_main ressort_warnings)
+target_compile_definitions(info_command_tests PRIVATE
+  RESSORT_CLI="$<TARGET_FILE:ressort>"
+  RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}"
+  RESSORT_MODELS_DIR="${PROJECT_SOURCE_DIR}/meshes/models"
+  RESSORT_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
+add_dependencies(info_command_tests ressort)
+gtest_discover_tests(info_command_tests DISCOVERY_TIMEOUT 60)

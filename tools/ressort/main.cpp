@@ -4,6 +4,8 @@
 #include <iostream>
 #include <string>
 
+#include "compare_command.hpp"
+#include "info_command.hpp"
 #include "run_command.hpp"
 #include "stability_command.hpp"
 
@@ -13,8 +15,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   ressort::cli::RunOptions run_options;
   CLI::App* run = ressort::cli::add_run_command(app, run_options);
+  ressort::cli::InfoOptions info_options;
+  CLI::App* info = ressort::cli::add_info_command(app, info_options);
   ressort::cli::StabilityOptions stability_options;
   CLI::App* stability = ressort::cli::add_stability_command(app, stability_options);
+  ressort::cli::CompareOptions compare_options;
+  CLI::App* compare = ressort::cli::add_compare_command(app, compare_options);
 
   try {
     app.parse(argc, argv);
@@ -28,6 +34,8 @@ int main(int argc, char** argv) {
     return ressort::cli::exit_bad_input;
   }
   if (run->parsed()) return ressort::cli::run_command(run_options);
+  if (info->parsed()) return ressort::cli::info_command(info_options);
   if (stability->parsed()) return ressort::cli::stability_command(stability_options);
+  if (compare->parsed()) return ressort::cli::compare_command(compare_options);
   return ressort::cli::exit_bad_input;  // unreachable: require_subcommand(1)
 }

@@ -9,6 +9,7 @@
 
 #include "frame_writer.hpp"
 #include "ressort/integrator.hpp"
+#include "ressort/meshes/frame_export.hpp"
 #include "ressort/stability.hpp"
 #include "ressort/scene/scene_loader.hpp"
 #include "ressort/world.hpp"
@@ -32,6 +33,14 @@ struct RunResult {
   std::int64_t frames = 0;                     ///< frames written
   std::optional<double> equilibrium_time;      ///< s, when --until-equilibrium was met
   Residual residual;                           ///< at the end of the run
+};
+
+/// --export-frames: the surface of the scene's mesh, one file per output frame.
+struct MeshFrames {
+  const meshes::Network& mesh;
+  meshes::FrameExporter exporter;
+  std::filesystem::path pattern;  ///< for the summary: DIR/<stem>_*.<ext>
+  void write(const State& state) { exporter.write(mesh.surface_positions(state.x)); }
 };
 
 /// g of the equilibrium criterion, m/s²: the scene's gravity, or standard gravity without one.
@@ -58,9 +67,14 @@ bool at_equilibrium(const World& world, double tol) {
 /// times fall in one step and that step is written once; the frame column counts the frames
 /// written. Stops at the first refused step.
 RunResult simulate(const Scene& scene, World& world, const std::filesystem::path& out,
-                   std::optional<double> equilibrium_tolerance) {
+                   std::optional<double> equilibrium_tolerance, MeshFrames* mesh_frames) {
   std::filesystem::create_directories(out);
   FrameWriter writer(out);
+  // Every CSV frame is also a mesh frame (the same times).
+  const auto write = [&] {
+    writer.write(world.state(), world.energy());
+    if (mesh_frames != nullptr) mesh_frames->write(world.state());
+  };
   RunResult result;
   result.initial_energy = world.energy().total();
 
@@ -68,7 +82,7 @@ RunResult simulate(const Scene& scene, World& world, const std::filesystem::path
   const double tolerance = 1e-9 * scene.settings.dt;
   const auto frame_index = [&](double t) { return std::floor((t + tolerance) * scene.frame_rate); };
   double last_frame = frame_index(world.state().t);
-  writer.write(world.state(), world.energy());
+  write();
   const std::int64_t steps = scene.step_count();
   // The clock runs only around the stepping, between frames, not around the CSV formatting.
   auto start = std::chrono::steady_clock::now();
@@ -81,7 +95,7 @@ RunResult simulate(const Scene& scene, World& world, const std::filesystem::path
     if (frame > last_frame || rested) {
       result.wall_seconds +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      writer.write(world.state(), world.energy());
+      write();
       last_frame = frame;
       start = std::chrono::steady_clock::now();
     }
@@ -94,6 +108,7 @@ RunResult simulate(const Scene& scene, World& world, const std::filesystem::path
   writer.commit();
   result.residual = world.residual();
   result.outputs = writer.paths();
+  if (mesh_frames != nullptr) result.outputs.push_back(mesh_frames->pattern);
   result.frames = writer.frames();
   return result;
 }
@@ -176,6 +191,16 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& options) {
       ->type_name("TOL")
       ->check(CLI::PositiveNumber)
       ->needs(until);
+  CLI::Option* frames =
+      run->add_option("--export-frames", options.export_frames,
+                      "Write the mesh surface of each frame into DIR (scenes with "
+                      "a \"mesh\" section)")
+          ->type_name("DIR");
+  run->add_option("--export-format", options.export_format,
+                  "Format of the exported frames: obj (default), ply or glb (glTF binary)")
+      ->type_name("FORMAT")
+      ->check(CLI::IsMember({"obj", "ply", "glb", "gltf"}))
+      ->needs(frames);
   return run;
 }
 
@@ -216,6 +241,19 @@ int run_command(const RunOptions& options) {
     return error(exit_bad_input,
                  fmt::format("--out {}: exists and is not a directory", out.string()));
   }
+  const std::filesystem::path frames_dir(options.export_frames);
+  if (!options.export_frames.empty()) {
+    if (!scene->mesh) {
+      return error(
+          exit_bad_input,
+          fmt::format("--export-frames: {} has no \"mesh\" section, so no surface to export",
+                      scene->source.filename().string()));
+    }
+    if (std::filesystem::exists(frames_dir, ec) && !std::filesystem::is_directory(frames_dir, ec)) {
+      return error(exit_bad_input, fmt::format("--export-frames {}: exists and is not a directory",
+                                               frames_dir.string()));
+    }
+  }
   std::optional<World> world;
   try {
     world.emplace(scene->model, scene->initial, scene->settings);
@@ -230,7 +268,16 @@ int run_command(const RunOptions& options) {
       options.until_equilibrium ? std::optional<double>(options.tolerance) : std::nullopt;
   RunResult result;
   try {
-    result = simulate(*scene, *world, out, tolerance);
+    std::optional<MeshFrames> mesh_frames;
+    if (scene->mesh && !options.export_frames.empty()) {
+      const meshes::ExportFormat format = *meshes::export_format_from_name(options.export_format);
+      const std::string stem = scene->source.stem().string();
+      std::filesystem::create_directories(frames_dir);
+      mesh_frames.emplace(MeshFrames{
+          *scene->mesh, meshes::FrameExporter(frames_dir, stem, format, scene->mesh->triangles),
+          frames_dir / (stem + "_*" + std::string(meshes::export_extension(format)))});
+    }
+    result = simulate(*scene, *world, out, tolerance, mesh_frames ? &*mesh_frames : nullptr);
   } catch (const std::exception& e) {
     return error(exit_io_error,
                  fmt::format("cannot write the outputs in {}: {}", out.string(), e.what()));

@@ -31,6 +31,9 @@ struct RunOptions {
   bool list_integrators = false;   ///< --list-integrators: print the names and exit
   bool until_equilibrium = false;  ///< --until-equilibrium: stop once the network is at rest
   double tolerance = 1e-3;         ///< --tolerance: equilibrium tolerance (dimensionless, > 0)
+  std::string export_frames;       ///< --export-frames: directory for the mesh surface per frame
+  /// --export-format: obj, ply or glb (glTF binary)
+  std::string export_format = "obj";
 };
 
 /// Adds the `run` subcommand to `app`, filling `options` when it is parsed.

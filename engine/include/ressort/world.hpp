@@ -13,10 +13,26 @@
 
 namespace ressort {
 
+/// Where linearized implicit Euler evaluates the forces and their Jacobians.
+enum class ImplicitLinearization {
+  /// At the current state x (Baraff & Witkin 1998, eq. 18):
+  /// (M − h ∂F/∂v − h² ∂F/∂x) Δv = h (F(x, v) + h ∂F/∂x v), transverse stiffness clamped at zero
+  /// for compressed springs (Choi & Ko 2002).
+  baraff_witkin,
+  /// Bullet's variant (btDeformableBodySolver, implicit mode): one Newton step of backward Euler
+  /// started from v(n+1) = v(n), so forces and stiffness are evaluated at the predicted position
+  /// q = x + h v: (M − h ∂F/∂v − h² ∂F/∂x(q)) Δv = h F(q, v). As in Bullet 3.24, the spring's
+  /// axial damping keeps the direction of the current x, and the transverse stiffness is not
+  /// clamped. Use it to reproduce btDeformableMultiBodyDynamicsWorld's implicit step.
+  predicted_position,
+};
+
 /// Settings of the conjugate-gradient solve inside implicit Euler.
 struct SolverSettings {
   double tolerance = 1e-10;   ///< relative residual |A Δv − b| / |b| at which CG stops
   int max_iterations = 1000;  ///< CG iteration cap per step
+  /// where the step linearizes the forces (default: Baraff–Witkin, at x)
+  ImplicitLinearization linearization = ImplicitLinearization::baraff_witkin;
 };
 
 /// Settings of the blow-up guard run after every step.

@@ -53,6 +53,7 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
 
   force_.resize(3, n);
   kv_.resize(3, n);
+  q_.resize(3, n);
   rhs_.resize(3 * nf);
   dv_ = Eigen::VectorXd::Zero(3 * nf);
   prescribed_.resize(3 * nf);
@@ -151,6 +152,24 @@ void ImplicitEuler::add_coupling(const Coupling& c, const Eigen::Matrix3d& block
   }
 }
 
+namespace {
+
+// Bullet's stiffness block ∂F_i/∂x_j = k [u uᵀ + (1 − L0/ℓ)(I − u uᵀ)], N/m, without the clamp of
+// forces::spring_stiffness_block: btDeformableMassSpringForce::addScaledElasticForceDifferential
+// (btDeformableMassSpringForce.h, Bullet 3.24) keeps the negative transverse term of a
+// compressed spring, and the predicted-position variant reproduces Bullet's step exactly.
+Eigen::Matrix3d unclamped_stiffness_block(const forces::SpringFrame& f, const Spring& s) {
+  if (f.degenerate) {
+    return s.rest_length == 0.0 ? Eigen::Matrix3d(s.stiffness * Eigen::Matrix3d::Identity())
+                                : Eigen::Matrix3d::Zero();
+  }
+  const Eigen::Matrix3d uu = f.u * f.u.transpose();
+  const double geometric = 1.0 - s.rest_length / f.length;
+  return s.stiffness * (uu + geometric * (Eigen::Matrix3d::Identity() - uu));
+}
+
+}  // namespace
+
 void ImplicitEuler::step(const State& in, State& out, double h, const SolverSettings& settings,
                          SolverStats& stats) {
   const Model& model = dyn_.model();
@@ -159,7 +178,13 @@ void ImplicitEuler::step(const State& in, State& out, double h, const SolverSett
     out.v = in.v;
     return;
   }
-  dyn_.forces(in.x, in.v, force_);
+  const bool predicted = settings.linearization == ImplicitLinearization::predicted_position;
+  // Linearization point: x (Baraff & Witkin) or the predicted q = x + h v (Bullet's variant:
+  // btDeformableBodySolver::updateTempPosition sets m_q = m_x + h m_v with m_v = v(n) before its
+  // single Newton step, btDeformableBodySolver.cpp).
+  if (predicted) q_ = in.x + h * in.v;
+  const Eigen::Matrix3Xd& at = predicted ? q_ : in.x;
+  dyn_.forces(at, in.v, force_);
 
   // Assemble A = M + h D + h² K (D = −∂F/∂v, K = −∂F/∂x, both symmetric positive semidefinite
   // for springs in the clamped form) and accumulate (∂F/∂x) v for the right-hand side.
@@ -173,25 +198,43 @@ void ImplicitEuler::step(const State& in, State& out, double h, const SolverSett
   for (std::size_t k = 0; k < model.springs.size(); ++k) {
     const Spring& s = model.springs[k];
     const forces::SpringFrame f = forces::spring_frame(in.x.col(s.i), in.x.col(s.j), s.rest_length);
-    const Eigen::Matrix3d K = forces::spring_stiffness_block(f, s);
-    const Eigen::Matrix3d D = forces::spring_damping_block(f, s);
-    add_coupling(spring_couplings_[k], h * D + (h * h) * K);
-    const Eigen::Vector3d kv = K * (in.v.col(s.j) - in.v.col(s.i));
-    kv_.col(s.i) += kv;
-    kv_.col(s.j) -= kv;
+    if (!predicted) {
+      const Eigen::Matrix3d K = forces::spring_stiffness_block(f, s);
+      const Eigen::Matrix3d D = forces::spring_damping_block(f, s);
+      add_coupling(spring_couplings_[k], h * D + (h * h) * K);
+      const Eigen::Vector3d kv = K * (in.v.col(s.j) - in.v.col(s.i));
+      kv_.col(s.i) += kv;
+      kv_.col(s.j) -= kv;
+      continue;
+    }
+    // Bullet's variant: elastic force and stiffness at q; the axial damping force and its
+    // Jacobian keep the direction of x (addScaledDampingForce and
+    // addScaledDampingForceDifferential read m_x, btDeformableMassSpringForce.h). F was
+    // evaluated with the direction of q: swap the damping term for the one along x's direction.
+    const forces::SpringFrame fq = forces::spring_frame(q_.col(s.i), q_.col(s.j), s.rest_length);
+    add_coupling(spring_couplings_[k], h * forces::spring_damping_block(f, s) +
+                                           (h * h) * unclamped_stiffness_block(fq, s));
+    if (s.damping != 0.0) {
+      const Eigen::Vector3d w = in.v.col(s.j) - in.v.col(s.i);
+      const Eigen::Vector3d fix = s.damping * (w.dot(f.u) * f.u - w.dot(fq.u) * fq.u);
+      force_.col(s.i) += fix;
+      force_.col(s.j) -= fix;
+    }
   }
   if (model.gravitation) {
     for (const Coupling& c : gravitation_couplings_) {
       const Eigen::Matrix3d J = forces::gravitation_block(
-          *model.gravitation, model.mass[c.i], model.mass[c.j], in.x.col(c.j) - in.x.col(c.i));
+          *model.gravitation, model.mass[c.i], model.mass[c.j], at.col(c.j) - at.col(c.i));
       add_coupling(c, (h * h) * J);
+      if (predicted) continue;
       const Eigen::Vector3d jv = J * (in.v.col(c.j) - in.v.col(c.i));
       kv_.col(c.i) += jv;
       kv_.col(c.j) -= jv;
     }
   }
 
-  // b = h (F + h (∂F/∂x) v) on the free particles.
+  // b = h (F + h (∂F/∂x) v) on the free particles (Baraff & Witkin), or b = h F(q, v) when
+  // linearized at q, where kv_ stays zero (the h ∂F/∂x v term is already in F(q)).
   for (std::size_t r = 0; r < free_.size(); ++r) {
     rhs_.segment<3>(3 * static_cast<Eigen::Index>(r)) =
         h * (force_.col(free_[r]) + h * kv_.col(free_[r]));

@@ -1,6 +1,8 @@
 #pragma once
 // Linearized backward Euler (Baraff & Witkin 1998, "Large steps in cloth simulation", eq. 15–18):
 //   (M − h ∂F/∂v − h² ∂F/∂x) Δv = h (F + h ∂F/∂x v),   v' = v + Δv,   x' = x + h v'.
+// Or, with SolverSettings::linearization = predicted_position (Bullet's variant), one Newton
+// step from v' = v linearized at q = x + h v: (M − h ∂F/∂v − h² ∂F/∂x(q)) Δv = h F(q, v).
 // Solved on the free particles only (pinned ones filtered out, Baraff & Witkin §5.3) with Eigen's
 // ConjugateGradient and a Jacobi preconditioner. The sparse pattern (one 3×3 block per free
 // particle and per spring or gravitating pair between free particles) is built once; each step
@@ -60,6 +62,7 @@ class ImplicitEuler {
   std::vector<Coupling> gravitation_couplings_;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
   Eigen::Matrix3Xd force_, kv_;                   // F and (∂F/∂x) v, 3×N
+  Eigen::Matrix3Xd q_;                            // predicted x + h v (Bullet's variant), 3×N
   Eigen::VectorXd rhs_, dv_;                      // reduced 3·n_free vectors
   Eigen::VectorXd prescribed_, constrained_rhs_;  // for resolve_with_fixed
   std::vector<char> fixed_dof_;                   // per reduced degree of freedom

@@ -7,6 +7,7 @@
 #include "ressort/integrator.hpp"
 #include "scene/json_file.hpp"
 #include "scene/json_node.hpp"
+#include "scene/mesh_section.hpp"
 #include "scene/overrides.hpp"
 
 namespace ressort {
@@ -307,7 +308,7 @@ void read_settings(const JsonNode& root, WorldSettings& settings) {
 /// The whole scene from a validated-as-we-go document.
 Scene read_scene(const JsonNode& root, const std::filesystem::path& file) {
   root.expect_object({"$schema", "name", "integrator", "dt", "duration", "frame_rate", "particles",
-                      "pins", "springs", "forces", "colliders", "solver", "guard"},
+                      "pins", "springs", "mesh", "forces", "colliders", "solver", "guard"},
                      "a scene is an object; see the Scene format section of README.md");
   Scene scene;
   scene.source = file;
@@ -342,9 +343,13 @@ Scene read_scene(const JsonNode& root, const std::filesystem::path& file) {
             "use a larger dt or a shorter duration");
   }
 
-  read_particles(root, scene);
-  read_pins(root, scene);
-  read_springs(root, scene);
+  if (const auto mesh = root.optional_member("mesh")) {
+    scene_detail::read_mesh(root, *mesh, file, scene);  // particles, pins, springs: the mesh's
+  } else {
+    read_particles(root, scene);
+    read_pins(root, scene);
+    read_springs(root, scene);
+  }
   read_forces(root, scene);
   read_colliders(root, scene);
   read_settings(root, scene.settings);

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 
+#include "ressort/meshes/network.hpp"
 #include "ressort/model.hpp"
 #include "ressort/state.hpp"
 #include "ressort/world.hpp"
@@ -23,6 +25,9 @@ struct Scene {
   double duration = 0.0;         ///< simulated time, s (> 0)
   double frame_rate = 0.0;       ///< output frames per simulated second, 1/s (> 0)
   std::filesystem::path source;  ///< the file the scene was loaded from, as given
+  /// The network of the scene's "mesh" section (surface, embedding, spring kinds, import
+  /// report), or null for a scene that lists its particles.
+  std::shared_ptr<const meshes::Network> mesh;
 
   /// Number of steps of settings.dt a run takes: round(duration / dt). A duration that is not a
   /// multiple of dt therefore ends at the nearest multiple (at most dt/2 away). load_scene()

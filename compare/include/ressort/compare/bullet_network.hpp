@@ -1,0 +1,77 @@
+#pragma once
+/// \file
+/// The same particle/spring network in Bullet 3.24's float64 build: same particles, masses,
+/// pins, springs (rest lengths, k, c), gravity and colliders, as planned by
+/// plan_bullet_mapping(). Bullet stays behind this interface: no Bullet header is included.
+
+#include <memory>
+#include <vector>
+
+#include "ressort/compare/bullet_mapping.hpp"
+#include "ressort/compare/bullet_mode.hpp"
+#include "ressort/energy.hpp"
+#include "ressort/model.hpp"
+#include "ressort/state.hpp"
+
+namespace ressort::compare {
+
+/// Settings of the adapter that are Bullet's, not the scene's.
+struct BulletOptions {
+  /// Collision margin of the soft body, m; 0 = the mapping's (BulletMapping::collision_margin).
+  double collision_margin = 0.0;
+  /// Cell size of the sparse signed-distance field Bullet evaluates colliders on, m.
+  double sdf_voxel_size = 0.005;
+  /// Classic world: s in kLST = s k h² w / (1 + s k h² w) (classic_calibration.hpp), 1 = the
+  /// uncalibrated XPBD mapping.
+  double classic_stiffness_scale = 1.0;
+  /// Classic world: extra global damping kDP added to the drag mapping (calibration runs use it
+  /// to settle), dimensionless per step.
+  double classic_extra_damping = 0.0;
+};
+
+/// One network in one Bullet world, stepped with a fixed h by stepSimulation(h, 0).
+class BulletNetwork {
+ public:
+  /// Builds the network of `model` at `initial` (x, v: 3×N) in `mode`, for steps of h (s).
+  BulletNetwork(const Model& model, const State& initial, double h, BulletMode mode,
+                const BulletOptions& options = {});
+  ~BulletNetwork();
+  BulletNetwork(const BulletNetwork&) = delete;
+  BulletNetwork& operator=(const BulletNetwork&) = delete;
+
+  /// One step of h: stepSimulation(h, 0), exactly one internal step (BULLET.md: the default
+  /// accumulator skips or drops steps). Then reads the nodes back into state().
+  void step();
+  /// Steps without reading the nodes back (timing runs); state() is stale until sync().
+  void step_unobserved();
+  /// Reads the nodes back into state().
+  void sync();
+
+  /// Positions m_x (m) and velocities m_v (m/s) of the nodes, t and step count.
+  const State& state() const { return state_; }
+  /// Energy of the nodes, J, computed like ressort's compute_energy() from the node states and
+  /// Bullet's own links (rest length m_rl and the k Bullet applies): kinetic Σ ½ m |v|², gravity
+  /// −Σ m g·x, elastic Σ ½ k (ℓ − L0)².
+  Energy energy() const;
+  /// Bullet's links read back as springs (i, j, m_rl, k, c): the network Bullet really steps.
+  const std::vector<Spring>& links() const { return link_model_.springs; }
+  /// Re-reads the links' rest lengths m_rl from Bullet (to check they were not reset).
+  std::vector<double> bullet_rest_lengths() const;
+
+  /// The plan this network was built from.
+  const BulletMapping& mapping() const { return mapping_; }
+  /// The mode.
+  BulletMode mode() const { return mapping_.mode; }
+  /// The step h, s.
+  double dt() const { return h_; }
+
+ private:
+  BulletMapping mapping_;
+  Model link_model_;  // masses and gravity of the scene, Bullet's links as springs (energy)
+  double h_;
+  State state_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ressort::compare

@@ -1,0 +1,84 @@
+#pragma once
+/// \file
+/// Runs one scene in ressort (each listed integrator) and in Bullet (each listed mode) at the
+/// same step, samples every run at the same frames, and measures each against the reference.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ressort/compare/bullet_mapping.hpp"
+#include "ressort/compare/bullet_network.hpp"
+#include "ressort/compare/classic_calibration.hpp"
+#include "ressort/compare/metrics.hpp"
+#include "ressort/compare/reference.hpp"
+#include "ressort/compare/run_spec.hpp"
+#include "ressort/scene/scene.hpp"
+
+namespace ressort::compare {
+
+/// What to run.
+struct ComparisonOptions {
+  std::vector<RunSpec> runs;  ///< ressort and Bullet runs, in report order
+  std::optional<double> dt;   ///< step h of every run, s; default the scene's dt
+  /// Timing repeats per run (≥ 1). The first is the recorded run itself, each step() call
+  /// timed alone (sampling and checks excluded); the others re-run the same steps with nothing
+  /// else. The reported wall time per step is their median.
+  int repeats = 3;
+  /// Repeats after the first are run only while the run's stepping so far took less than this,
+  /// s: an expensive run is timed fewer times (at least once); the count is reported.
+  double timing_budget = 2.0;
+  BulletOptions bullet;                     ///< adapter settings
+  std::int64_t max_reference_refine = 256;  ///< finest rk4 reference step: h / this
+  double reference_budget = 30.0;           ///< wall time the rk4 reference may take, s
+  /// Called with one line as each stage ends (progress on the command line); may be empty.
+  std::function<void(const std::string&)> progress;
+};
+
+/// One run's outcome.
+struct RunResult {
+  RunSpec spec;                                 ///< engine and scheme
+  double dt = 0.0;                              ///< step, s
+  std::int64_t planned_steps = 0;               ///< round(duration / dt)
+  std::int64_t steps = 0;                       ///< steps taken (fewer after a failure)
+  double wall_s_per_step = 0.0;                 ///< median over the timing repeats, s
+  std::vector<double> wall_s_per_step_repeats;  ///< each repeat's time per step, s
+  /// "ok", or the first failure the FailureMonitor saw ("non-finite", "out-of-bounds",
+  /// "bbox-growth", "energy-rise"), for both engines alike
+  std::string status = "ok";
+  std::string message;                ///< one line about the failure, or empty
+  std::string solver;                 ///< e.g. CG iterations per step of implicit-euler, or empty
+  Trajectory trajectory;              ///< sampled frames (up to a failure)
+  std::vector<FrameMetrics> metrics;  ///< per frame, against the reference
+  double final_rms_error = 0.0;       ///< rms_error of the last frame sampled
+  double max_rms_error = 0.0;         ///< largest rms_error over the frames sampled
+};
+
+/// A finished comparison.
+struct Comparison {
+  std::string scene;                                  ///< scene name
+  std::filesystem::path source;                       ///< scene file
+  double dt = 0.0;                                    ///< step of every run, s
+  double duration = 0.0;                              ///< s
+  double frame_rate = 0.0;                            ///< frames per simulated second
+  int particles = 0;                                  ///< N
+  int springs = 0;                                    ///< spring count
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();  ///< the scene's g, m/s² (0 if none)
+  std::vector<std::int64_t> frame_steps;              ///< sampled steps (frame_schedule.hpp)
+  ErrorNorm norm;                               ///< diagonal, counted particles, tracked particle
+  Reference reference;                          ///< what errors are measured against
+  std::vector<FrameMetrics> reference_metrics;  ///< the reference's own frames (zero error)
+  std::vector<RunResult> runs;                  ///< in the order of ComparisonOptions::runs
+  std::vector<BulletMapping> mappings;          ///< one per Bullet mode run, in run order
+  std::optional<ClassicCalibration> classic;    ///< when the classic world was run
+  int repeats = 0;             ///< timing repeats asked for (ComparisonOptions::repeats)
+  double timing_budget = 0.0;  ///< s (ComparisonOptions::timing_budget)
+};
+
+/// Runs the comparison. Never throws for a run that fails numerically (its status says so).
+Comparison run_comparison(const Scene& scene, const ComparisonOptions& options);
+
+}  // namespace ressort::compare

@@ -1,0 +1,266 @@
+#include "ressort/compare/comparison.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "ressort/compare/failure_monitor.hpp"
+#include "ressort/compare/frame_schedule.hpp"
+#include "ressort/stability.hpp"
+#include "ressort/world.hpp"
+
+#include "text.hpp"
+
+namespace ressort::compare {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+WorldSettings ressort_settings(const Scene& scene, const RunSpec& spec, double h) {
+  WorldSettings s = scene.settings;
+  s.integrator = spec.integrator;
+  s.dt = h;
+  s.solver.linearization = spec.linearization;
+  return s;
+}
+
+void push_frame(Trajectory& tr, const State& s, double energy) {
+  tr.t.push_back(s.t);
+  tr.x.push_back(s.x);
+  tr.energy.push_back(energy);
+}
+
+/// One run of ressort or Bullet behind the same three calls, so both are stepped, timed and
+/// checked the same way (virtual dispatch per step, never per spring).
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  virtual void step() = 0;             ///< one step of h, nothing else
+  virtual const State& observe() = 0;  ///< the state after the last step
+  virtual double energy() const = 0;   ///< its total energy, J
+};
+
+/// ressort's World with its guard off: the FailureMonitor checks both engines alike, outside
+/// the timed step.
+class RessortStepper final : public Stepper {
+ public:
+  RessortStepper(const Scene& scene, const RunSpec& spec, double h)
+      : world_(scene.model, scene.initial, unguarded(ressort_settings(scene, spec, h))) {}
+  void step() override { world_.step(); }
+  const State& observe() override { return world_.state(); }
+  double energy() const override { return world_.energy().total(); }
+  const World& world() const { return world_; }
+
+ private:
+  static WorldSettings unguarded(WorldSettings s) {
+    s.guard.enabled = false;
+    return s;
+  }
+  World world_;
+};
+
+class BulletStepper final : public Stepper {
+ public:
+  BulletStepper(const Scene& scene, const RunSpec& spec, double h, const BulletOptions& options)
+      : net_(scene.model, scene.initial, h, spec.bullet, options) {}
+  void step() override { net_.step_unobserved(); }
+  const State& observe() override {
+    net_.sync();
+    return net_.state();
+  }
+  double energy() const override { return net_.energy().total(); }
+
+ private:
+  BulletNetwork net_;
+};
+
+std::unique_ptr<Stepper> make_stepper(const Scene& scene, const RunSpec& spec, double h,
+                                      const BulletOptions& options) {
+  if (spec.engine == Engine::ressort) return std::make_unique<RessortStepper>(scene, spec, h);
+  return std::make_unique<BulletStepper>(scene, spec, h, options);
+}
+
+/// The recorded run: sampled at `steps`, every step checked by a FailureMonitor (stopping at
+/// the first failure), every step() call timed on its own (its time per step is the first
+/// timing repeat).
+RunResult record(const Scene& scene, const RunSpec& spec, double h,
+                 const std::vector<std::int64_t>& steps, const BulletOptions& options) {
+  RunResult r;
+  std::unique_ptr<Stepper> run = make_stepper(scene, spec, h, options);
+  FailureMonitor monitor(scene.model, scene.initial, scene.settings.guard);
+  const State& start = run->observe();
+  push_frame(r.trajectory, start, run->energy());
+  std::int64_t done = 0;
+  double stepping = 0.0;
+  for (std::size_t f = 1; f < steps.size() && r.status == "ok"; ++f) {
+    for (; done < steps[f]; ++done) {
+      const Clock::time_point t0 = Clock::now();
+      run->step();
+      stepping += seconds_since(t0);
+      if (!monitor.check(run->observe(), run->energy())) {
+        r.status = monitor.status();
+        r.message = monitor.message();
+        ++done;
+        break;
+      }
+    }
+    if (r.status == "ok") push_frame(r.trajectory, run->observe(), run->energy());
+  }
+  r.steps = done;
+  if (done > 0) r.wall_s_per_step_repeats.push_back(stepping / static_cast<double>(done));
+  if (spec.engine == Engine::ressort) {
+    const World& world = static_cast<const RessortStepper&>(*run).world();
+    if (r.status != "ok") {
+      // ressort's guard would have named the stable step: say it too.
+      const double omega = world.omega_max();
+      const std::optional<double> stable = stable_step(spec.integrator, omega);
+      r.message += stable ? detail::format(
+                                "; the largest stable step for %s is %.3g s "
+                                "(omega_max = %.4g rad/s), dt was %.3g s",
+                                spec.scheme_name().c_str(), *stable, omega, h)
+                          : detail::format("; %s has no stable step without damping",
+                                           spec.scheme_name().c_str());
+    }
+    if (spec.integrator == Integrator::implicit_euler) {
+      const SolverStats& cg = world.solver_stats();
+      r.solver = detail::format(
+          "CG: %.1f iterations per step, %lld of %lld solves unconverged",
+          cg.solves > 0 ? static_cast<double>(cg.total_iterations) / static_cast<double>(cg.solves)
+                        : 0.0,
+          static_cast<long long>(cg.unconverged), static_cast<long long>(cg.solves));
+    }
+  }
+  r.trajectory.failure = r.message;
+  return r;
+}
+
+/// A timing repeat: `steps` steps from the initial state, nothing else, s per step.
+double time_run(const Scene& scene, const RunSpec& spec, double h, std::int64_t steps,
+                const BulletOptions& options) {
+  std::unique_ptr<Stepper> run = make_stepper(scene, spec, h, options);
+  const Clock::time_point start = Clock::now();
+  for (std::int64_t n = 0; n < steps; ++n) run->step();
+  return seconds_since(start) / static_cast<double>(steps);
+}
+
+/// The smallest max-over-frames RMS error of the runs that did not fail, against `reference`.
+double smallest_error(const std::vector<RunResult>& runs, const ErrorNorm& norm,
+                      const Trajectory& reference) {
+  double smallest = INFINITY;
+  for (const RunResult& r : runs) {
+    if (r.status != "ok") continue;
+    double worst = 0.0;
+    const std::size_t frames = std::min(r.trajectory.x.size(), reference.x.size());
+    for (std::size_t f = 0; f < frames; ++f)
+      worst = std::max(worst, rms_distance(norm, r.trajectory.x[f], reference.x[f]));
+    smallest = std::min(smallest, worst);
+  }
+  return smallest;
+}
+
+}  // namespace
+
+Comparison run_comparison(const Scene& scene, const ComparisonOptions& options) {
+  const auto say = [&](const std::string& line) {
+    if (options.progress) options.progress(line);
+  };
+  Comparison c;
+  c.scene = scene.name;
+  c.source = scene.source;
+  c.dt = options.dt.value_or(scene.settings.dt);
+  c.repeats = options.repeats;
+  c.timing_budget = options.timing_budget;
+  c.duration = scene.duration;
+  c.frame_rate = scene.frame_rate;
+  c.particles = scene.model.size();
+  c.springs = static_cast<int>(scene.model.springs.size());
+  c.gravity = scene.model.gravity.value_or(Eigen::Vector3d::Zero());
+  c.frame_steps = frame_steps(scene.duration, scene.frame_rate, c.dt);
+  c.norm = make_error_norm(scene.model, scene.initial, {});
+  const std::int64_t planned = std::llround(scene.duration / c.dt);
+
+  // The classic world's stiffness is calibrated once for the scene and step.
+  BulletOptions bullet = options.bullet;
+  for (const RunSpec& spec : options.runs) {
+    if (spec.engine == Engine::bullet && spec.bullet == BulletMode::classic && !c.classic) {
+      const Clock::time_point start = Clock::now();
+      c.classic = calibrate_classic(scene.model, scene.initial, c.dt, bullet);
+      bullet.classic_stiffness_scale = c.classic->scale;
+      say(detail::format("classic calibration: s = %.4g (%.1f s)", c.classic->scale,
+                         seconds_since(start)));
+    }
+  }
+
+  // The runs, then their timing repeats.
+  for (const RunSpec& spec : options.runs) {
+    const Clock::time_point start = Clock::now();
+    RunResult r = record(scene, spec, c.dt, c.frame_steps, bullet);
+    r.spec = spec;
+    r.dt = c.dt;
+    r.planned_steps = planned;
+    // More timing repeats while the run's stepping has cost less than the budget.
+    double spent = r.wall_s_per_step_repeats.empty()
+                       ? 0.0
+                       : r.wall_s_per_step_repeats.front() * static_cast<double>(r.steps);
+    while (r.steps > 0 && static_cast<int>(r.wall_s_per_step_repeats.size()) < options.repeats &&
+           spent < options.timing_budget) {
+      r.wall_s_per_step_repeats.push_back(time_run(scene, spec, c.dt, r.steps, bullet));
+      spent += r.wall_s_per_step_repeats.back() * static_cast<double>(r.steps);
+    }
+    r.wall_s_per_step = median(r.wall_s_per_step_repeats);
+    if (spec.engine == Engine::bullet) {
+      c.mappings.push_back(plan_bullet_mapping(scene.model, scene.initial, c.dt, spec.bullet));
+    }
+    say(detail::format("%s: %lld of %lld steps, %s, %.4g ms/step (%.1f s)", spec.id().c_str(),
+                       static_cast<long long>(r.steps), static_cast<long long>(planned),
+                       r.status.c_str(), 1e3 * r.wall_s_per_step, seconds_since(start)));
+    c.runs.push_back(std::move(r));
+  }
+
+  // The reference: exact where the scene has a closed form, else rk4 refined against the runs.
+  const Clock::time_point start = Clock::now();
+  if (const auto exact = analytic_solution(scene.model, scene.initial, scene.duration)) {
+    c.reference.kind = "analytic";
+    c.reference.description = exact->description;
+    c.reference.trajectory = sample_analytic(*exact, scene.model, c.frame_steps, c.dt);
+  } else {
+    c.reference = rk4_reference(
+        scene.model, scene.initial, scene.settings, c.dt, c.frame_steps, c.norm,
+        [&](const Trajectory& candidate) { return smallest_error(c.runs, c.norm, candidate); },
+        options.max_reference_refine, options.reference_budget);
+  }
+  say(detail::format("reference: %s (%.1f s)", c.reference.kind.c_str(), seconds_since(start)));
+
+  // Metrics, with the tracked particle chosen on the reference.
+  c.norm = make_error_norm(scene.model, scene.initial, c.reference.trajectory.x);
+  const Trajectory& ref = c.reference.trajectory;
+  for (std::size_t f = 0; f < ref.x.size(); ++f) {
+    c.reference_metrics.push_back(
+        measure(scene.model, c.norm, ref.x[f], ref.x[f], ref.t[f], ref.energy[f]));
+  }
+  for (RunResult& r : c.runs) {
+    const std::size_t frames = std::min(r.trajectory.x.size(), ref.x.size());
+    for (std::size_t f = 0; f < frames; ++f) {
+      r.metrics.push_back(measure(scene.model, c.norm, r.trajectory.x[f], ref.x[f],
+                                  r.trajectory.t[f], r.trajectory.energy[f]));
+      r.max_rms_error = std::max(r.max_rms_error, r.metrics.back().rms_error);
+    }
+    if (!r.metrics.empty()) r.final_rms_error = r.metrics.back().rms_error;
+  }
+  return c;
+}
+
+}  // namespace ressort::compare

@@ -1,0 +1,369 @@
+#include "ressort/compare/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "text.hpp"
+
+namespace ressort::compare {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Writes `text` to "<path>.partial", then renames it to `path`: never a half-written file
+/// under the final name (ARCHITECTURE.md §6).
+void write_file(const fs::path& path, const std::string& text) {
+  const fs::path partial = path.string() + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot create " + partial.string());
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + partial.string());
+  }
+  fs::rename(partial, path);
+}
+
+/// One CSV line. No field needs quoting: run ids, names and status codes have no comma.
+std::string csv_row(std::initializer_list<std::string> fields) {
+  std::string line;
+  for (const std::string& f : fields) {
+    if (!line.empty()) line += ',';
+    line += f;
+  }
+  return line + "\n";
+}
+
+std::string g17(double v) { return detail::format("%.17g", v); }
+
+/// A number for the tables: 3 significant digits, "—" when not a number.
+std::string sci(double v) { return std::isfinite(v) ? detail::format("%.3g", v) : "—"; }
+
+/// Time per step for the tables, in the unit that reads best.
+std::string per_step(double seconds) {
+  if (!std::isfinite(seconds)) return "—";
+  if (seconds < 1e-3) return detail::format("%.3g µs", 1e6 * seconds);
+  return detail::format("%.3g ms", 1e3 * seconds);
+}
+
+const RunResult* find_run(const Comparison& c, std::string_view id) {
+  for (const RunResult& r : c.runs)
+    if (r.spec.id() == id) return &r;
+  return nullptr;
+}
+
+std::string reference_engine(const Comparison& c) {
+  return c.reference.kind == "analytic" ? "analytic" : "ressort";
+}
+std::string reference_scheme(const Comparison& c) {
+  return c.reference.kind == "analytic" ? "exact" : "rk4";
+}
+
+std::string frames_csv(const Comparison& c) {
+  std::string out = std::string(kFramesHeader) + "\n";
+  const auto rows = [&](const std::string& run, const std::string& engine,
+                        const std::string& scheme, const std::vector<FrameMetrics>& frames) {
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      const FrameMetrics& m = frames[f];
+      out += csv_row({run, engine, scheme, std::to_string(f), g17(m.t), g17(m.rms_error),
+                      g17(m.max_error), g17(m.com.x()), g17(m.com.y()), g17(m.com.z()),
+                      g17(m.energy)});
+    }
+  };
+  rows("reference", reference_engine(c), reference_scheme(c), c.reference_metrics);
+  for (const RunResult& r : c.runs)
+    rows(r.spec.id(), r.spec.engine_name(), r.spec.scheme_name(), r.metrics);
+  return out;
+}
+
+std::string summary_csv(const Comparison& c) {
+  std::string out = std::string(kSummaryHeader) + "\n";
+  for (const RunResult& r : c.runs) {
+    out += csv_row({r.spec.id(), r.spec.engine_name(), r.spec.scheme_name(), g17(r.dt),
+                    std::to_string(r.steps), g17(r.wall_s_per_step), g17(r.final_rms_error),
+                    g17(r.max_rms_error), r.status});
+  }
+  return out;
+}
+
+std::string tracked_csv(const Comparison& c) {
+  std::string out = std::string(kTrackedHeader) + "\n";
+  const auto rows = [&](const std::string& run, const std::vector<FrameMetrics>& frames) {
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      const FrameMetrics& m = frames[f];
+      out += csv_row({run, std::to_string(f), g17(m.t), std::to_string(c.norm.tracked),
+                      g17(m.tracked.x()), g17(m.tracked.y()), g17(m.tracked.z())});
+    }
+  };
+  rows("reference", c.reference_metrics);
+  for (const RunResult& r : c.runs) rows(r.spec.id(), r.metrics);
+  return out;
+}
+
+/// A gnuplot string literal: single quotes, doubled inside.
+std::string gp_string(const std::string& s) {
+  std::string out = "'";
+  for (char ch : s) out += ch == '\'' ? std::string("''") : std::string(1, ch);
+  return out + "'";
+}
+
+/// A shell word: single quotes, with ' written as '\''.
+std::string sh_word(const std::string& s) {
+  std::string out = "'";
+  for (char ch : s) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return out + "'";
+}
+
+/// Runs one gnuplot script with variables set; returns an error line or "".
+std::string gnuplot(const fs::path& dir, const fs::path& script,
+                    const std::vector<std::pair<std::string, std::string>>& strings,
+                    const std::vector<std::pair<std::string, int>>& ints) {
+  if (!fs::exists(script)) return "gnuplot script " + script.string() + " not found";
+  std::string driver;
+  for (const auto& [name, value] : strings) driver += name + " = " + gp_string(value) + "\n";
+  for (const auto& [name, value] : ints) driver += name + " = " + std::to_string(value) + "\n";
+  driver += "load " + gp_string(script.string()) + "\n";
+  const fs::path driver_path = dir / (".plot_" + script.stem().string() + ".gp");
+  write_file(driver_path, driver);
+  const fs::path log_path = dir / (".plot_" + script.stem().string() + ".log");
+  const std::string command =
+      "gnuplot " + sh_word(driver_path.string()) + " > " + sh_word(log_path.string()) + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::string error;
+  if (status != 0) {
+    std::ifstream log(log_path);
+    std::string line, last;
+    while (std::getline(log, line))
+      if (!line.empty()) last = line;
+    error = detail::format("gnuplot failed on %s (exit status %d)%s",
+                           script.filename().string().c_str(), status,
+                           last.empty() ? "" : (": " + last).c_str());
+  }
+  std::error_code ec;
+  fs::remove(driver_path, ec);
+  fs::remove(log_path, ec);
+  return error;
+}
+
+bool have_gnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
+
+/// The frames.csv column and name of the "up" axis: the axis most aligned with gravity (y when
+/// the scene has none).
+std::pair<int, std::string> up_axis(const Eigen::Vector3d& gravity) {
+  int axis = 1;
+  if (gravity.norm() > 0.0) gravity.cwiseAbs().maxCoeff(&axis);
+  return {8 + axis, std::string(1, "xyz"[axis])};
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "unknown CPU";
+}
+
+}  // namespace
+
+std::vector<Agreement> agreements(const Comparison& c) {
+  struct Pair {
+    std::string a, b, what;
+  };
+  const std::vector<Pair> pairs = {
+      {"ressort:implicit-euler-predicted", "bullet:deformable-implicit",
+       "the same equation: backward Euler, one Newton step linearized at x + h v"},
+      {"ressort:implicit-euler", "bullet:deformable-implicit",
+       "Baraff–Witkin (linearized at x) against Bullet's linearization at x + h v"},
+      {"ressort:semi-implicit-euler", "bullet:deformable-explicit",
+       "symplectic Euler in both (Bullet solves spring damping implicitly)"},
+  };
+  std::vector<Agreement> out;
+  for (const Pair& p : pairs) {
+    const RunResult* a = find_run(c, p.a);
+    const RunResult* b = find_run(c, p.b);
+    if (a == nullptr || b == nullptr) continue;
+    Agreement g{p.a, p.b, p.what, 0.0, 0.0, 0};
+    g.frames = std::min(a->trajectory.x.size(), b->trajectory.x.size());
+    for (std::size_t f = 0; f < g.frames; ++f) {
+      const double d = rms_distance(c.norm, a->trajectory.x[f], b->trajectory.x[f]);
+      g.max_distance = std::max(g.max_distance, d);
+      g.final_distance = d;
+    }
+    out.push_back(g);
+  }
+  return out;
+}
+
+ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::path& plots_dir) {
+  fs::create_directories(dir);
+  ReportFiles files;
+  files.frames = dir / "frames.csv";
+  files.summary = dir / "summary.csv";
+  files.tracked = dir / "tracked.csv";
+  files.report = dir / "report.md";
+  write_file(files.frames, frames_csv(c));
+  write_file(files.summary, summary_csv(c));
+  write_file(files.tracked, tracked_csv(c));
+
+  // Plots.
+  std::string runs = "reference", error_runs;
+  for (const RunResult& r : c.runs) {
+    const std::string id = r.spec.id();
+    runs.append(" ").append(id);
+    if (!error_runs.empty()) error_runs.append(" ");
+    error_runs.append(id);
+  }
+  std::vector<std::pair<std::string, std::string>> plot_list;  // file, caption
+  const auto [com_column, axis_name] = up_axis(c.gravity);
+  if (!have_gnuplot()) {
+    files.warnings.push_back("plots skipped: gnuplot not found (tools/setup installs gnuplot-nox)");
+  } else {
+    const std::string title = c.scene + ", h = " + detail::format("%.6g", c.dt) + " s";
+    struct Plot {
+      const char* script;
+      const char* png;
+      std::string runs, title, caption;
+    };
+    const std::vector<Plot> plots = {
+        {"error_vs_time.gp", "error.png", error_runs,
+         "RMS position error / bounding-box diagonal, " + title,
+         "Error against the reference, per run"},
+        {"com_height.gp", "com_height.png", runs, "centre-of-mass " + axis_name + ", " + title,
+         "Centre-of-mass height against time"},
+        {"energy.gp", "energy.png", runs, "total energy, " + title, "Total energy against time"},
+    };
+    for (const Plot& p : plots) {
+      const fs::path png = dir / p.png;
+      const std::string error = gnuplot(dir, plots_dir / p.script,
+                                        {{"datafile", fs::absolute(files.frames).string()},
+                                         {"outfile", fs::absolute(png).string()},
+                                         {"runs", p.runs},
+                                         {"plottitle", p.title},
+                                         {"axisname", axis_name}},
+                                        {{"comcol", com_column}});
+      if (error.empty() && fs::exists(png)) {
+        files.plots.push_back(png);
+        plot_list.emplace_back(p.png, p.caption);
+      } else {
+        files.warnings.push_back(error.empty() ? std::string("gnuplot made no ") + p.png : error);
+      }
+    }
+  }
+
+  // report.md
+  std::ostringstream md;
+  md << "# Comparison: " << c.scene << "\n\n";
+  md << detail::format(
+      "Scene `%s`: %d particles, %d springs; every run steps h = %.6g s for %.6g s (%lld steps) "
+      "and is sampled at %zu frames (%g per simulated second).\n\n",
+      c.source.string().c_str(), c.particles, c.springs, c.dt, c.duration,
+      static_cast<long long>(std::llround(c.duration / c.dt)), c.frame_steps.size(), c.frame_rate);
+  md << "**Reference** (" << c.reference.kind << "): " << c.reference.description << ".\n\n";
+  md << detail::format(
+      "Errors are position errors against the reference over the %zu free particles, divided by "
+      "the diagonal of the initial bounding box D = %.6g m: RMS over particles per frame, then "
+      "the last frame (final) and the largest over frames (max). The tracked particle "
+      "(tracked.csv) is particle %d, the one that moves farthest in the reference.\n\n",
+      c.norm.particles.size(), c.norm.diagonal, c.norm.tracked);
+
+  md << "## Results\n\n";
+  md << "| run | engine | scheme | final RMS error / D | max RMS error / D | time per step | "
+        "steps | status |\n|---|---|---|---|---|---|---|---|\n";
+  const RunResult* most_accurate = nullptr;
+  const RunResult* fastest = nullptr;
+  for (const RunResult& r : c.runs) {
+    const bool qualitative = r.spec.engine == Engine::bullet && is_qualitative(r.spec.bullet);
+    const bool ok = r.status == "ok";
+    md << "| " << r.spec.id() << " | " << r.spec.engine_name() << " | " << r.spec.scheme_name()
+       << (qualitative ? " (qualitative)" : "") << " | "
+       << (ok ? sci(r.final_rms_error) : "— (failed)") << " | "
+       << (ok ? sci(r.max_rms_error) : "— (failed)") << " | " << per_step(r.wall_s_per_step)
+       << " (×" << r.wall_s_per_step_repeats.size() << ")"
+       << " | " << r.steps << " of " << r.planned_steps << " | " << r.status << " |\n";
+    if (r.status != "ok" || qualitative) continue;
+    if (!most_accurate || r.max_rms_error < most_accurate->max_rms_error) most_accurate = &r;
+    if (!fastest || r.wall_s_per_step < fastest->wall_s_per_step) fastest = &r;
+  }
+  md << "\n";
+  if (most_accurate) {
+    md << "Most accurate run that finished (smallest max RMS error): **" << most_accurate->spec.id()
+       << "** (" << sci(most_accurate->max_rms_error) << "). Fastest: **" << fastest->spec.id()
+       << "** (" << per_step(fastest->wall_s_per_step)
+       << " per step). The classic world is left out of both: its stiffness has no physical "
+          "unit.\n\n";
+  }
+  md << "Time per step: the median of the repeats counted in the table (×n), at most " << c.repeats
+     << ": the first is the recorded run with each step timed alone (sampling "
+        "and the failure checks excluded), the others re-run the same steps with nothing else; "
+        "repeats stop once a run's stepping has taken "
+     << detail::format("%g", c.timing_budget) << " s. Measured on " << cpu_model() << " ("
+     << std::thread::hardware_concurrency()
+     << " hardware threads; every run single-threaded), compiler " << __VERSION__ << ".\n\n";
+  for (const RunResult& r : c.runs)
+    if (!r.solver.empty()) md << "- " << r.spec.id() << ": " << r.solver << "\n";
+  md << "\n";
+
+  const std::vector<Agreement> pairs = agreements(c);
+  if (!pairs.empty()) {
+    md << "## ressort and Bullet on the same network\n\n";
+    md << "RMS distance between the two runs' positions, / D.\n\n";
+    md << "| runs | what they compare | max over frames | final | frames "
+          "|\n|---|---|---|---|---|\n";
+    for (const Agreement& g : pairs) {
+      const bool compared = g.frames > 1;
+      md << "| " << g.a << " vs " << g.b << " | " << g.what << " | "
+         << (compared ? sci(g.max_distance) : "— (a run failed)") << " | "
+         << (compared ? sci(g.final_distance) : "—") << " | " << g.frames << " |\n";
+    }
+    md << "\n";
+  }
+
+  md << "## What Bullet cannot represent in this scene\n\n";
+  if (c.mappings.empty()) md << "No Bullet run.\n\n";
+  for (const BulletMapping& m : c.mappings) {
+    md << "**" << bullet_mode_name(m.mode) << "**";
+    if (m.limitations.empty()) {
+      md << ": nothing; the network is mapped exactly.\n";
+    } else {
+      md << ":\n";
+      for (const std::string& l : m.limitations) md << "- " << l << "\n";
+    }
+    for (const std::string& n : m.notes) md << "- note: " << n << "\n";
+    md << "\n";
+  }
+  if (c.classic) md << "Classic world calibration: " << c.classic->description << ".\n\n";
+
+  bool any_failure = false;
+  for (const RunResult& r : c.runs) any_failure = any_failure || r.status != "ok";
+  if (any_failure) {
+    md << "## Failures\n\n";
+    for (const RunResult& r : c.runs) {
+      if (r.status == "ok") continue;
+      md << "- " << r.spec.id() << ": " << r.status << ": " << r.message << "\n";
+    }
+    md << "\nA Bullet run is stopped at the first step whose state is not finite, whose "
+          "bounding box has grown past 10 times its initial size, or whose energy rose past "
+          "the bound of ressort's guard: Bullet clamps velocities silently, so its blow-ups "
+          "stay finite and must be caught this way.\n\n";
+  }
+
+  md << "## Plots\n\n";
+  for (const auto& [png, caption] : plot_list) md << "![" << caption << "](" << png << ")\n\n";
+  for (const std::string& w : files.warnings) md << "- " << w << "\n";
+  md << "\nData: frames.csv (per frame), summary.csv (per run), tracked.csv (tracked "
+        "particle).\n";
+  write_file(files.report, md.str());
+  return files;
+}
+
+}  // namespace ressort::compare

@@ -1,0 +1,154 @@
+#include "meshes/network_builder.hpp"
+
+#include <cmath>
+
+#include "meshes/edge_key.hpp"
+#include "meshes/mesh_file.hpp"
+
+namespace ressort::meshes::detail {
+
+bool SpringList::add(int i, int j, SpringKind kind) {
+  if (i == j || !pairs.insert(edge_key(i, j)).second) return false;
+  ends.emplace_back(std::min(i, j), std::max(i, j));
+  kinds.push_back(kind);
+  return true;
+}
+
+bool SpringList::has(int i, int j) const { return pairs.count(edge_key(i, j)) > 0; }
+
+namespace {
+
+/// The options of a spring kind, or null when the kind is not built.
+const SpringKindOptions* kind_options(const NetworkOptions& options, SpringKind kind) {
+  const auto& o = kind == SpringKind::structural ? options.structural
+                  : kind == SpringKind::shear    ? options.shear
+                                                 : options.bending;
+  return o ? &*o : nullptr;
+}
+
+}  // namespace
+
+void validate_options(const NetworkOptions& options, std::string_view name) {
+  for (const SpringKind kind : {SpringKind::structural, SpringKind::shear, SpringKind::bending}) {
+    const SpringKindOptions* o = kind_options(options, kind);
+    if (o == nullptr) continue;
+    const std::string what = std::string(spring_kind_name(kind)) + " springs";
+    const bool has_k = o->stiffness != 0.0, has_e = o->modulus != 0.0;
+    if (has_k == has_e) {
+      fail(name, 0, what + " need exactly one of a stiffness (N/m) and a modulus (Pa)");
+    }
+    if (!(o->stiffness >= 0.0) || !std::isfinite(o->stiffness)) {
+      fail(name, 0, what + ": stiffness must be > 0 N/m, got " + number(o->stiffness));
+    }
+    if (!(o->modulus >= 0.0) || !std::isfinite(o->modulus)) {
+      fail(name, 0, what + ": modulus must be > 0 Pa, got " + number(o->modulus));
+    }
+    if (!(o->damping >= 0.0) || !std::isfinite(o->damping)) {
+      fail(name, 0, what + ": damping must be >= 0 N·s/m, got " + number(o->damping));
+    }
+  }
+  const MassOptions& mass = options.mass;
+  if (mass.total && (!(*mass.total > 0.0) || !std::isfinite(*mass.total))) {
+    fail(name, 0, "total mass must be > 0 kg, got " + number(*mass.total));
+  }
+  if (mass.density && (!(*mass.density > 0.0) || !std::isfinite(*mass.density))) {
+    fail(name, 0, "density must be > 0, got " + number(*mass.density));
+  }
+  if (mass.total && mass.density) fail(name, 0, "give a total mass or a density, not both");
+  if (!(options.thickness > 0.0) || !std::isfinite(options.thickness)) {
+    fail(name, 0, "thickness must be > 0 m, got " + number(options.thickness));
+  }
+  if (options.lattice_resolution < 1 || options.lattice_resolution > 128) {
+    fail(name, 0,
+         "lattice resolution must be 1 to 128 cells, got " +
+             std::to_string(options.lattice_resolution));
+  }
+  const Placement& p = options.import.placement;
+  if (!(p.scale > 0.0) || !std::isfinite(p.scale) || !(p.units > 0.0) || !std::isfinite(p.units)) {
+    fail(name, 0, "scale and units must be > 0");
+  }
+}
+
+void finish_network(Network& network, const SpringList& springs, const Eigen::VectorXd& lumped,
+                    double measure, double modulus_volume, const NetworkOptions& options,
+                    const std::map<std::string, std::vector<int>>& groups, std::string_view name) {
+  Model& model = network.model;
+  const auto n = static_cast<int>(network.rest.cols());
+
+  // Masses: lumped weights scaled to the total.
+  const double total = options.mass.total     ? *options.mass.total
+                       : options.mass.density ? *options.mass.density * measure
+                                              : 1.0;
+  model.mass = lumped * (total / lumped.sum());
+
+  // Springs of the enabled kinds; the mesh is the rest shape.
+  int counts[3] = {0, 0, 0};
+  for (const SpringKind kind : springs.kinds) ++counts[static_cast<int>(kind)];
+  for (std::size_t s = 0; s < springs.ends.size(); ++s) {
+    const SpringKindOptions* o = kind_options(options, springs.kinds[s]);
+    if (o == nullptr) continue;
+    const auto [i, j] = springs.ends[s];
+    Spring spring;
+    spring.i = i;
+    spring.j = j;
+    spring.rest_length = (network.rest.col(j) - network.rest.col(i)).norm();
+    // k_e = E V / (n L²): a strain ε along every spring of the kind stores Σ ½ k_e (ε L_e)² =
+    // ½ E ε² V, the energy of a bar of modulus E and volume V.
+    spring.stiffness = o->modulus > 0.0 ? o->modulus * modulus_volume /
+                                              (counts[static_cast<int>(springs.kinds[s])] *
+                                               spring.rest_length * spring.rest_length)
+                                        : o->stiffness;
+    spring.damping = o->damping;
+    model.springs.push_back(spring);
+    network.kinds.push_back(springs.kinds[s]);
+  }
+
+  // Pins.
+  const PinOptions& pins = options.pins;
+  if (pins.indices.empty() && pins.boxes.empty() && pins.nearest.empty() && pins.groups.empty()) {
+    return;
+  }
+  model.pinned.assign(static_cast<std::size_t>(n), false);
+  for (const int i : pins.indices) {
+    if (i < 0 || i >= n) {
+      fail(name, 0,
+           "pin index " + std::to_string(i) + " is out of range, the network has " +
+               std::to_string(n) + " particles",
+           "indices count from 0, as `ressort info` numbers them");
+    }
+    model.pinned[static_cast<std::size_t>(i)] = true;
+  }
+  for (const Eigen::AlignedBox3d& box : pins.boxes) {
+    int inside = 0;
+    for (int i = 0; i < n; ++i) {
+      if (box.contains(network.rest.col(i))) {
+        model.pinned[static_cast<std::size_t>(i)] = true;
+        ++inside;
+      }
+    }
+    if (inside == 0) {
+      fail(name, 0,
+           "pin box [" + number(box.min().x()) + ", " + number(box.min().y()) + ", " +
+               number(box.min().z()) + "] to [" + number(box.max().x()) + ", " +
+               number(box.max().y()) + ", " + number(box.max().z()) + "] contains no particle",
+           "boxes are in scene coordinates (m), after the mesh placement");
+    }
+  }
+  for (const Eigen::Vector3d& point : pins.nearest) {
+    Eigen::Index nearest = 0;
+    (network.rest.colwise() - point).colwise().squaredNorm().minCoeff(&nearest);
+    model.pinned[static_cast<std::size_t>(nearest)] = true;
+  }
+  for (const std::string& group : pins.groups) {
+    const auto it = groups.find(group);
+    if (it == groups.end()) {
+      std::string names;
+      for (const auto& [g, members] : groups) names += (names.empty() ? "" : ", ") + g;
+      fail(name, 0, "no group named '" + group + "'",
+           names.empty() ? "the file has no named groups" : "the groups are: " + names);
+    }
+    for (const int i : it->second) model.pinned[static_cast<std::size_t>(i)] = true;
+  }
+}
+
+}  // namespace ressort::meshes::detail

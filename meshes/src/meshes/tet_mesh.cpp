@@ -1,0 +1,49 @@
+#include "ressort/meshes/tet_mesh.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "meshes/mesh_file.hpp"
+#include "meshes/tet_readers.hpp"
+
+namespace ressort::meshes {
+
+namespace {
+
+std::string lower_extension(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+bool is_tet_mesh_file(const std::filesystem::path& file) {
+  const std::string ext = lower_extension(file);
+  return ext == ".node" || ext == ".ele" || ext == ".msh" || ext == ".vtk";
+}
+
+TetMesh read_tet_mesh(const std::filesystem::path& file) {
+  const std::string ext = lower_extension(file);
+  TetMesh mesh;
+  if (ext == ".node" || ext == ".ele") {
+    mesh = detail::read_tetgen(file);
+  } else if (ext == ".msh") {
+    mesh = detail::read_gmsh(file);
+  } else if (ext == ".vtk") {
+    mesh = detail::read_vtk(file);
+  } else {
+    detail::fail(detail::display_name(file), 0, "is not a tet-mesh file",
+                 "tet meshes are .node/.ele (TetGen), .msh (Gmsh) or .vtk (legacy VTK)");
+  }
+  if (mesh.tets.empty()) {
+    detail::fail(
+        detail::display_name(file), 0,
+        "has no tetrahedra (" + std::to_string(mesh.dropped_elements) + " elements of other types)",
+        "a jelly needs a volume mesh of 4- or 10-node tetrahedra");
+  }
+  return mesh;
+}
+
+}  // namespace ressort::meshes

@@ -1,0 +1,17 @@
+# Tests of ressort::compare (the Bullet adapter, references, metrics, report) and of the
+# `ressort compare` command, which they run as a real executable.
+add_executable(compare_tests
+  bullet_mapping_test.cpp
+  bullet_agreement_test.cpp
+  classic_calibration_test.cpp
+  reference_test.cpp
+  compare_command_test.cpp
+)
+target_include_directories(compare_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(compare_tests PRIVATE ressort::compare ressort::scene GTest::gtest_main
+                      ressort_warnings)
+target_compile_definitions(compare_tests PRIVATE
+  RESSORT_CLI="$<TARGET_FILE:ressort>"
+  RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
+add_dependencies(compare_tests ressort)
+gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

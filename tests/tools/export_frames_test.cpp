@@ -1,0 +1,110 @@
+// `ressort run SCENE --export-frames DIR`: one surface file per output frame, re-readable, and
+// bad requests refused (exit 2) before anything is written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path cli = RESSORT_CLI;
+const fs::path scenes = RESSORT_SCENES_DIR;
+
+std::string quote(const fs::path& p) {
+  std::string quoted(1, '\'');
+  quoted += p.string();
+  quoted += '\'';
+  return quoted;
+}
+
+class ExportFrames : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("ressort_export_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+            std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Runs `ressort run ARGS` in the test directory; returns the exit code, stderr in err_.
+  int run(const std::string& args) {
+    // Built by appending: g++ 12 warns falsely (-Wrestrict) on "literal" + std::string chains.
+    std::string command = "cd ";
+    command += quote(dir_);
+    command += " && ";
+    command += quote(cli);
+    command += " run ";
+    command += args;
+    command += " > out.txt 2> err.txt";
+    const int status = std::system(command.c_str());
+    std::ifstream in(dir_ / "err.txt");
+    std::ostringstream text;
+    text << in.rdbuf();
+    err_ = text.str();
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  fs::path dir_;
+  std::string err_;
+};
+
+/// Vertex lines of an OBJ file.
+int vertex_lines(const fs::path& file) {
+  std::ifstream in(file);
+  int n = 0;
+  for (std::string line; std::getline(in, line);) n += line.rfind("v ", 0) == 0;
+  return n;
+}
+
+TEST_F(ExportFrames, JellyDropWritesOneObjPerFrame) {
+  // 0.1 s at 60 frames/s: frames 0 … 6.
+  ASSERT_EQ(
+      run(quote(scenes / "jelly_drop.json") + " --duration 0.1 --export-frames frames --out csv"),
+      0)
+      << err_;
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir_ / "frames")) {
+    ++files;
+    EXPECT_EQ(entry.path().extension(), ".obj");
+    EXPECT_EQ(vertex_lines(entry.path()), 98) << entry.path();  // the cube's surface vertices
+  }
+  EXPECT_EQ(files, 7);
+  EXPECT_TRUE(fs::exists(dir_ / "frames" / "jelly_drop_000006.obj"));
+}
+
+TEST_F(ExportFrames, PlyAndGlbFormats) {
+  for (const std::string format : {"ply", "glb"}) {
+    ASSERT_EQ(run(quote(scenes / "jelly_drop.json") + " --duration 0.02 --export-frames " + format +
+                  " --export-format " + format + " --out csv"),
+              0)
+        << err_;
+    EXPECT_TRUE(fs::exists(dir_ / format / ("jelly_drop_000001." + format))) << format;
+  }
+}
+
+TEST_F(ExportFrames, BadRequestsExit2AndWriteNothing) {
+  EXPECT_EQ(run(quote(scenes / "oscillator.json") + " --export-frames frames --out csv"), 2);
+  EXPECT_EQ(err_,
+            "ressort: error: --export-frames: oscillator.json has no \"mesh\" section, so no "
+            "surface to export\n");
+  std::ofstream(dir_ / "taken") << "a file";
+  EXPECT_EQ(run(quote(scenes / "jelly_drop.json") + " --export-frames taken --out csv"), 2);
+  EXPECT_EQ(err_, "ressort: error: --export-frames taken: exists and is not a directory\n");
+  EXPECT_EQ(
+      run(quote(scenes / "jelly_drop.json") + " --export-frames f --export-format fbx --out csv"),
+      2);
+  EXPECT_FALSE(fs::exists(dir_ / "csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "frames"));
+  EXPECT_FALSE(fs::exists(dir_ / "f"));
+}
+
+}  // namespace

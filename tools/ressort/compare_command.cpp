@@ -1,0 +1,145 @@
+#include "compare_command.hpp"
+
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+#include <optional>
+
+#include "ressort/compare/comparison.hpp"
+#include "ressort/compare/report.hpp"
+#include "ressort/scene/scene_loader.hpp"
+#include "run_command.hpp"
+
+#ifndef RESSORT_PLOTS_DIR
+#define RESSORT_PLOTS_DIR "tools/plots"
+#endif
+
+namespace ressort::cli {
+
+namespace {
+
+int error(int code, const std::string& message) {
+  std::cerr << "ressort: error: " << message << '\n';
+  return code;
+}
+
+/// Where the gnuplot scripts are: $RESSORT_PLOTS_DIR, else the source tree's tools/plots.
+std::filesystem::path plots_dir() {
+  if (const char* env = std::getenv("RESSORT_PLOTS_DIR"); env != nullptr && *env != '\0')
+    return env;
+  return RESSORT_PLOTS_DIR;
+}
+
+std::string per_step(double s) {
+  return s < 1e-3 ? fmt::format("{:.3g} us", 1e6 * s) : fmt::format("{:.3g} ms", 1e3 * s);
+}
+
+}  // namespace
+
+CLI::App* add_compare_command(CLI::App& app, CompareOptions& options) {
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "Run a scene in ressort and in Bullet's soft bodies and compare the trajectories");
+  cmd->add_option("SCENE", options.scene, "Scene file (JSON), e.g. compare/scenes/oscillator.json")
+      ->required()
+      ->type_name("");
+  cmd->add_option("--integrators", options.integrators,
+                  "ressort's runs: comma-separated integrator names, and implicit-euler-predicted "
+                  "(implicit Euler linearized at x + h v, Bullet's variant)")
+      ->type_name("LIST")
+      ->capture_default_str();
+  cmd->add_option("--bullet", options.bullet,
+                  "Bullet's runs: comma-separated deformable-implicit, deformable-explicit, "
+                  "classic; or none")
+      ->type_name("LIST")
+      ->capture_default_str();
+  cmd->add_option("--dt", options.dt, "Step of every run, s (default: the scene's dt)")
+      ->type_name("H");
+  cmd->add_option(
+         "--set", options.sets,
+         "Override a scene value: JSON pointer = JSON value, e.g. /springs/0/stiffness=400")
+      ->type_name("POINTER=VALUE")
+      ->allow_extra_args(false);
+  cmd->add_option("--out", options.out, "Output directory (default: out/<scene stem>)")
+      ->type_name("DIR");
+  cmd->add_option("--repeats", options.repeats, "Timing repeats per run; the median is reported")
+      ->type_name("N")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  return cmd;
+}
+
+int compare_command(const CompareOptions& options) {
+  // Everything is validated before anything runs or touches the disk.
+  std::string problem;
+  const auto ours = compare::parse_integrator_list(options.integrators, problem);
+  if (!ours) return error(exit_bad_input, problem);
+  const auto theirs = compare::parse_bullet_list(options.bullet, problem);
+  if (!theirs) return error(exit_bad_input, problem);
+  if (ours->empty() && theirs->empty()) {
+    return error(exit_bad_input, "compare: nothing to run (--integrators and --bullet are empty)");
+  }
+  std::vector<std::string> overrides = options.sets;
+  if (!options.dt.empty()) overrides.push_back("/dt=" + options.dt);
+  std::optional<Scene> scene;
+  try {
+    scene = load_scene(options.scene, overrides);
+  } catch (const SceneError& e) {
+    return error(exit_bad_input, e.what());
+  }
+  const std::filesystem::path out = options.out.empty()
+                                        ? std::filesystem::path("out") / scene->source.stem()
+                                        : std::filesystem::path(options.out);
+  std::error_code ec;
+  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
+    return error(exit_bad_input,
+                 fmt::format("--out {}: exists and is not a directory", out.string()));
+  }
+
+  compare::ComparisonOptions settings;
+  settings.runs = *ours;
+  settings.runs.insert(settings.runs.end(), theirs->begin(), theirs->end());
+  settings.repeats = options.repeats;
+  settings.progress = [](const std::string& line) { fmt::print("  {}\n", line); };
+  fmt::print("ressort compare: {} ({}), h = {:g} s, {:g} s\n", scene->name, scene->source.string(),
+             scene->settings.dt, scene->duration);
+  std::fflush(stdout);
+  const compare::Comparison result = compare::run_comparison(*scene, settings);
+
+  compare::ReportFiles files;
+  try {
+    files = compare::write_report(result, out, plots_dir());
+  } catch (const std::exception& e) {
+    return error(exit_io_error,
+                 fmt::format("cannot write the outputs in {}: {}", out.string(), e.what()));
+  }
+
+  fmt::print("\n{:<36} {:>12} {:>12} {:>12}  {}\n", "run", "final err/D", "max err/D", "time/step",
+             "status");
+  for (const compare::RunResult& r : result.runs) {
+    if (r.status == "ok") {
+      fmt::print("{:<36} {:>12.3g} {:>12.3g} {:>12}  ok\n", r.spec.id(), r.final_rms_error,
+                 r.max_rms_error, per_step(r.wall_s_per_step));
+    } else {
+      fmt::print("{:<36} {:>12} {:>12} {:>12}  {} at step {}\n", r.spec.id(), "-", "-",
+                 per_step(r.wall_s_per_step), r.status, r.steps);
+    }
+  }
+  for (const compare::Agreement& g : compare::agreements(result)) {
+    if (g.frames > 1) {
+      fmt::print("agreement   {} vs {}: max RMS distance / D = {:.3g} over {} frames\n", g.a, g.b,
+                 g.max_distance, g.frames);
+    }
+  }
+  fmt::print("reference   {}\n", result.reference.description);
+  for (const std::string& w : files.warnings) fmt::print("warning     {}\n", w);
+  fmt::print("wrote       {}\n", files.frames.string());
+  fmt::print("            {}\n", files.summary.string());
+  fmt::print("            {}\n", files.tracked.string());
+  for (const auto& p : files.plots) fmt::print("            {}\n", p.string());
+  fmt::print("report      {}\n", files.report.string());
+  return exit_ok;
+}
+
+}  // namespace ressort::cli
