@@ -109,6 +109,12 @@ TEST(Import, PlacementAppliesUpAxisUnitsScaleRotationThenTranslation) {
   // Tolerance: the rotation matrix holds cos 90° ≈ 6e-17, times 0.02.
   EXPECT_LT((map * Eigen::Vector3d(1, 0, 0) - Eigen::Vector3d(1, 2, 2.98)).norm(), 1e-15);
   EXPECT_LT((map * Eigen::Vector3d(0, 1, 0) - Eigen::Vector3d(0.98, 2, 3)).norm(), 1e-15);
+  // Quarter turns are exact (std::cos(π/2) would leave 6e-17 and lift a flat sheet out of its
+  // plane); other angles give a rotation to round-off.
+  EXPECT_EQ(map.linear()(1, 0), 0.0);
+  p.rotation_deg = Eigen::Vector3d(10, 20, 30);
+  const Eigen::Matrix3d r = placement_transform(p).linear() / 0.02;
+  EXPECT_LT((r * r.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-14);
   EXPECT_FALSE(unit_length("furlong"));
   EXPECT_FALSE(up_axis_from_name("w"));
 }
