@@ -8,6 +8,7 @@ add_executable(ressort
   ressort/partial_file.cpp
   ressort/frame_writer.cpp
   ressort/integrator_list.cpp
+  ressort/output_dir.cpp
   ressort/stability_command.cpp
 )
 target_link_libraries(ressort PRIVATE ressort::scene ressort::engine CLI11::CLI11 fmt::fmt

@@ -13,6 +13,7 @@
 
 #include "bullet_backend.hpp"
 #include "bullet_colliders.hpp"
+#include "soft_body_state.hpp"
 
 namespace ressort::compare::detail {
 
@@ -146,19 +147,9 @@ class DeformableBackend final : public BulletBackend {
     world_->stepSimulation(h, 0);
   }
 
-  void read(Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& v) const override {
-    for (int i = 0; i < body_->m_nodes.size(); ++i) {
-      const btSoftBody::Node& node = body_->m_nodes[i];
-      x.col(i) = Eigen::Vector3d(node.m_x.x(), node.m_x.y(), node.m_x.z());
-      v.col(i) = Eigen::Vector3d(node.m_v.x(), node.m_v.y(), node.m_v.z());
-    }
-  }
+  void read(Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& v) const override { read_nodes(*body_, x, v); }
 
-  std::vector<double> rest_lengths() const override {
-    std::vector<double> rl;
-    for (int k = 0; k < body_->m_links.size(); ++k) rl.push_back(body_->m_links[k].m_rl);
-    return rl;
-  }
+  std::vector<double> rest_lengths() const override { return link_rest_lengths(*body_); }
 
  private:
   std::unique_ptr<btSoftBodyRigidBodyCollisionConfiguration> config_;

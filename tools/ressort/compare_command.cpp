@@ -7,6 +7,7 @@
 #include <iostream>
 #include <optional>
 
+#include "output_dir.hpp"
 #include "ressort/compare/comparison.hpp"
 #include "ressort/compare/report.hpp"
 #include "ressort/scene/scene_loader.hpp"
@@ -88,14 +89,11 @@ int compare_command(const CompareOptions& options) {
   } catch (const SceneError& e) {
     return error(exit_bad_input, e.what());
   }
-  const std::filesystem::path out = options.out.empty()
-                                        ? std::filesystem::path("out") / scene->source.stem()
-                                        : std::filesystem::path(options.out);
-  std::error_code ec;
-  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
-    return error(exit_bad_input,
-                 fmt::format("--out {}: exists and is not a directory", out.string()));
-  }
+  std::string why;
+  const std::optional<std::filesystem::path> out_dir =
+      output_directory(options.out, scene->source, why);
+  if (!out_dir) return error(exit_bad_input, why);
+  const std::filesystem::path& out = *out_dir;
 
   compare::ComparisonOptions settings;
   settings.runs = *ours;

@@ -8,10 +8,11 @@
 #include <optional>
 
 #include "frame_writer.hpp"
+#include "output_dir.hpp"
 #include "ressort/integrator.hpp"
 #include "ressort/meshes/frame_export.hpp"
-#include "ressort/stability.hpp"
 #include "ressort/scene/scene_loader.hpp"
+#include "ressort/stability.hpp"
 #include "ressort/world.hpp"
 
 namespace ressort::cli {
@@ -233,14 +234,11 @@ int run_command(const RunOptions& options) {
   } catch (const SceneError& e) {
     return error(exit_bad_input, e.what());
   }
-  const std::filesystem::path out = options.out.empty()
-                                        ? std::filesystem::path("out") / scene->source.stem()
-                                        : std::filesystem::path(options.out);
-  std::error_code ec;
-  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
-    return error(exit_bad_input,
-                 fmt::format("--out {}: exists and is not a directory", out.string()));
-  }
+  std::string why;
+  const std::optional<std::filesystem::path> out_dir =
+      output_directory(options.out, scene->source, why);
+  if (!out_dir) return error(exit_bad_input, why);
+  const std::filesystem::path& out = *out_dir;
   const std::filesystem::path frames_dir(options.export_frames);
   if (!options.export_frames.empty()) {
     if (!scene->mesh) {
@@ -249,6 +247,7 @@ int run_command(const RunOptions& options) {
           fmt::format("--export-frames: {} has no \"mesh\" section, so no surface to export",
                       scene->source.filename().string()));
     }
+    std::error_code ec;
     if (std::filesystem::exists(frames_dir, ec) && !std::filesystem::is_directory(frames_dir, ec)) {
       return error(exit_bad_input, fmt::format("--export-frames {}: exists and is not a directory",
                                                frames_dir.string()));
