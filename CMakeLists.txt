@@ -37,7 +37,7 @@ endif()
 # Installation: find_package(ressort) gives ressort::engine.
 include(CMakePackageConfigHelpers)
 install(EXPORT ressortTargets NAMESPACE ressort:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ressort)
-configure_package_config_file(cmake/ressortConfig.cmake.in
+configure_package_config_file(engine/cmake/ressortConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/ressortConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ressort)
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/ressortConfigVersion.cmake
