@@ -26,8 +26,15 @@ add_library(ressort_compare
   src/metrics.cpp
   src/reference.cpp
   src/failure_monitor.cpp
+  src/recorded_run.cpp
   src/comparison.cpp
   src/report.cpp
+  src/sweep.cpp
+  src/convergence.cpp
+  src/sweep_report.cpp
+  src/gnuplot.cpp
+  src/output_file.cpp
+  src/machine.cpp
 )
 add_library(ressort::compare ALIAS ressort_compare)
 set_target_properties(ressort_compare PROPERTIES EXPORT_NAME compare OUTPUT_NAME ressort_compare)
@@ -39,3 +46,21 @@ target_include_directories(ressort_compare
 target_link_libraries(ressort_compare
   PUBLIC ressort::engine ressort::scene
   PRIVATE PkgConfig::BULLET_FLOAT64 ressort_warnings)
+
+# What measurements record about the build (run_info.json, report.md): build type, flags, and the
+# git commit, refreshed at every build by a script that rewrites its output only on a change.
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _ressort_build_type)
+# The engine adds -ffp-contract=off to these (engine/CMakeLists.txt).
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_ressort_build_type}} -ffp-contract=off"
+       _ressort_flags)
+target_compile_definitions(ressort_compare PRIVATE
+  RESSORT_BUILD_TYPE="${CMAKE_BUILD_TYPE}" RESSORT_CXX_FLAGS="${_ressort_flags}")
+add_custom_target(ressort_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.inc
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/git_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.inc
+  COMMENT "Recording the git commit of the sources"
+  VERBATIM)
+add_dependencies(ressort_compare ressort_git_commit)
+target_include_directories(ressort_compare PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -10,6 +10,7 @@ add_executable(ressort
   ressort/integrator_list.cpp
   ressort/output_dir.cpp
   ressort/stability_command.cpp
+  ressort/plots_dir.cpp
 )
 target_link_libraries(ressort PRIVATE ressort::scene ressort::engine CLI11::CLI11 fmt::fmt
                       ressort_warnings)
@@ -19,6 +20,6 @@ target_sources(ressort PRIVATE ressort/info_command.cpp)
 target_link_libraries(ressort PRIVATE ressort::meshes)
 
 # `ressort compare`: the scene in Bullet and in ressort, compared (ressort::compare brings Bullet).
-target_sources(ressort PRIVATE ressort/compare_command.cpp)
+target_sources(ressort PRIVATE ressort/compare_command.cpp ressort/sweep_command.cpp)
 target_link_libraries(ressort PRIVATE ressort::compare)
 target_compile_definitions(ressort PRIVATE RESSORT_PLOTS_DIR="${PROJECT_SOURCE_DIR}/tools/plots")

@@ -29,133 +29,6 @@ double median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-WorldSettings ressort_settings(const Scene& scene, const RunSpec& spec, double h) {
-  WorldSettings s = scene.settings;
-  s.integrator = spec.integrator;
-  s.dt = h;
-  s.solver.linearization = spec.linearization;
-  return s;
-}
-
-void push_frame(Trajectory& tr, const State& s, double energy) {
-  tr.t.push_back(s.t);
-  tr.x.push_back(s.x);
-  tr.energy.push_back(energy);
-}
-
-/// One run of ressort or Bullet behind the same three calls, so both are stepped, timed and
-/// checked the same way (virtual dispatch per step, never per spring).
-class Stepper {
- public:
-  virtual ~Stepper() = default;
-  virtual void step() = 0;             ///< one step of h, nothing else
-  virtual const State& observe() = 0;  ///< the state after the last step
-  virtual double energy() const = 0;   ///< its total energy, J
-};
-
-/// ressort's World with its guard off: the FailureMonitor checks both engines alike, outside
-/// the timed step.
-class RessortStepper final : public Stepper {
- public:
-  RessortStepper(const Scene& scene, const RunSpec& spec, double h)
-      : world_(scene.model, scene.initial, unguarded(ressort_settings(scene, spec, h))) {}
-  void step() override { world_.step(); }
-  const State& observe() override { return world_.state(); }
-  double energy() const override { return world_.energy().total(); }
-  const World& world() const { return world_; }
-
- private:
-  static WorldSettings unguarded(WorldSettings s) {
-    s.guard.enabled = false;
-    return s;
-  }
-  World world_;
-};
-
-class BulletStepper final : public Stepper {
- public:
-  BulletStepper(const Scene& scene, const RunSpec& spec, double h, const BulletOptions& options)
-      : net_(scene.model, scene.initial, h, spec.bullet, options) {}
-  void step() override { net_.step_unobserved(); }
-  const State& observe() override {
-    net_.sync();
-    return net_.state();
-  }
-  double energy() const override { return net_.energy().total(); }
-
- private:
-  BulletNetwork net_;
-};
-
-std::unique_ptr<Stepper> make_stepper(const Scene& scene, const RunSpec& spec, double h,
-                                      const BulletOptions& options) {
-  if (spec.engine == Engine::ressort) return std::make_unique<RessortStepper>(scene, spec, h);
-  return std::make_unique<BulletStepper>(scene, spec, h, options);
-}
-
-/// The recorded run: sampled at `steps`, every step checked by a FailureMonitor (stopping at
-/// the first failure), every step() call timed on its own (its time per step is the first
-/// timing repeat).
-RunResult record(const Scene& scene, const RunSpec& spec, double h,
-                 const std::vector<std::int64_t>& steps, const BulletOptions& options) {
-  RunResult r;
-  std::unique_ptr<Stepper> run = make_stepper(scene, spec, h, options);
-  FailureMonitor monitor(scene.model, scene.initial, scene.settings.guard);
-  const State& start = run->observe();
-  push_frame(r.trajectory, start, run->energy());
-  std::int64_t done = 0;
-  double stepping = 0.0;
-  for (std::size_t f = 1; f < steps.size() && r.status == "ok"; ++f) {
-    for (; done < steps[f]; ++done) {
-      const Clock::time_point t0 = Clock::now();
-      run->step();
-      stepping += seconds_since(t0);
-      if (!monitor.check(run->observe(), run->energy())) {
-        r.status = monitor.status();
-        r.message = monitor.message();
-        ++done;
-        break;
-      }
-    }
-    if (r.status == "ok") push_frame(r.trajectory, run->observe(), run->energy());
-  }
-  r.steps = done;
-  if (done > 0) r.wall_s_per_step_repeats.push_back(stepping / static_cast<double>(done));
-  if (spec.engine == Engine::ressort) {
-    const World& world = static_cast<const RessortStepper&>(*run).world();
-    if (r.status != "ok") {
-      // ressort's guard would have named the stable step: say it too.
-      const double omega = world.omega_max();
-      const std::optional<double> stable = stable_step(spec.integrator, omega);
-      r.message += stable ? detail::format(
-                                "; the largest stable step for %s is %.3g s "
-                                "(omega_max = %.4g rad/s), dt was %.3g s",
-                                spec.scheme_name().c_str(), *stable, omega, h)
-                          : detail::format("; %s has no stable step without damping",
-                                           spec.scheme_name().c_str());
-    }
-    if (spec.integrator == Integrator::implicit_euler) {
-      const SolverStats& cg = world.solver_stats();
-      r.solver = detail::format(
-          "CG: %.1f iterations per step, %lld of %lld solves unconverged",
-          cg.solves > 0 ? static_cast<double>(cg.total_iterations) / static_cast<double>(cg.solves)
-                        : 0.0,
-          static_cast<long long>(cg.unconverged), static_cast<long long>(cg.solves));
-    }
-  }
-  r.trajectory.failure = r.message;
-  return r;
-}
-
-/// A timing repeat: `steps` steps from the initial state, nothing else, s per step.
-double time_run(const Scene& scene, const RunSpec& spec, double h, std::int64_t steps,
-                const BulletOptions& options) {
-  std::unique_ptr<Stepper> run = make_stepper(scene, spec, h, options);
-  const Clock::time_point start = Clock::now();
-  for (std::int64_t n = 0; n < steps; ++n) run->step();
-  return seconds_since(start) / static_cast<double>(steps);
-}
-
 /// The smallest max-over-frames RMS error of the runs that did not fail, against `reference`.
 double smallest_error(const std::vector<RunResult>& runs, const ErrorNorm& norm,
                       const Trajectory& reference) {
@@ -207,9 +80,7 @@ Comparison run_comparison(const Scene& scene, const ComparisonOptions& options) 
   // The runs, then their timing repeats.
   for (const RunSpec& spec : options.runs) {
     const Clock::time_point start = Clock::now();
-    RunResult r = record(scene, spec, c.dt, c.frame_steps, bullet);
-    r.spec = spec;
-    r.dt = c.dt;
+    RunResult r = record_run(scene, spec, c.dt, c.frame_steps, bullet);
     r.planned_steps = planned;
     // More timing repeats while the run's stepping has cost less than the budget.
     double spent = r.wall_s_per_step_repeats.empty()

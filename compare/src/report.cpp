@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <sstream>
-#include <stdexcept>
 #include <thread>
 
+#include "ressort/compare/gnuplot.hpp"
+#include "ressort/compare/machine.hpp"
+#include "ressort/compare/output_file.hpp"
 #include "text.hpp"
 
 namespace ressort::compare {
@@ -15,20 +15,6 @@ namespace ressort::compare {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// Writes `text` to "<path>.partial", then renames it to `path`: never a half-written file
-/// under the final name (ARCHITECTURE.md §6).
-void write_file(const fs::path& path, const std::string& text) {
-  const fs::path partial = path.string() + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot create " + partial.string());
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + partial.string());
-  }
-  fs::rename(partial, path);
-}
 
 /// One CSV line. No field needs quoting: run ids, names and status codes have no comma.
 std::string csv_row(std::initializer_list<std::string> fields) {
@@ -106,71 +92,12 @@ std::string tracked_csv(const Comparison& c) {
   return out;
 }
 
-/// A gnuplot string literal: single quotes, doubled inside.
-std::string gp_string(const std::string& s) {
-  std::string out = "'";
-  for (char ch : s) out += ch == '\'' ? std::string("''") : std::string(1, ch);
-  return out + "'";
-}
-
-/// A shell word: single quotes, with ' written as '\''.
-std::string sh_word(const std::string& s) {
-  std::string out = "'";
-  for (char ch : s) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
-  return out + "'";
-}
-
-/// Runs one gnuplot script with variables set; returns an error line or "".
-std::string gnuplot(const fs::path& dir, const fs::path& script,
-                    const std::vector<std::pair<std::string, std::string>>& strings,
-                    const std::vector<std::pair<std::string, int>>& ints) {
-  if (!fs::exists(script)) return "gnuplot script " + script.string() + " not found";
-  std::string driver;
-  for (const auto& [name, value] : strings) driver += name + " = " + gp_string(value) + "\n";
-  for (const auto& [name, value] : ints) driver += name + " = " + std::to_string(value) + "\n";
-  driver += "load " + gp_string(script.string()) + "\n";
-  const fs::path driver_path = dir / (".plot_" + script.stem().string() + ".gp");
-  write_file(driver_path, driver);
-  const fs::path log_path = dir / (".plot_" + script.stem().string() + ".log");
-  const std::string command =
-      "gnuplot " + sh_word(driver_path.string()) + " > " + sh_word(log_path.string()) + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::string error;
-  if (status != 0) {
-    std::ifstream log(log_path);
-    std::string line, last;
-    while (std::getline(log, line))
-      if (!line.empty()) last = line;
-    error = detail::format("gnuplot failed on %s (exit status %d)%s",
-                           script.filename().string().c_str(), status,
-                           last.empty() ? "" : (": " + last).c_str());
-  }
-  std::error_code ec;
-  fs::remove(driver_path, ec);
-  fs::remove(log_path, ec);
-  return error;
-}
-
-bool have_gnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
-
 /// The frames.csv column and name of the "up" axis: the axis most aligned with gravity (y when
 /// the scene has none).
 std::pair<int, std::string> up_axis(const Eigen::Vector3d& gravity) {
   int axis = 1;
   if (gravity.norm() > 0.0) gravity.cwiseAbs().maxCoeff(&axis);
   return {8 + axis, std::string(1, "xyz"[axis])};
-}
-
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(colon + 2);
-    }
-  }
-  return "unknown CPU";
 }
 
 }  // namespace
@@ -211,9 +138,9 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
   files.summary = dir / "summary.csv";
   files.tracked = dir / "tracked.csv";
   files.report = dir / "report.md";
-  write_file(files.frames, frames_csv(c));
-  write_file(files.summary, summary_csv(c));
-  write_file(files.tracked, tracked_csv(c));
+  write_file_atomically(files.frames, frames_csv(c));
+  write_file_atomically(files.summary, summary_csv(c));
+  write_file_atomically(files.tracked, tracked_csv(c));
 
   // Plots.
   std::string runs = "reference", error_runs;
@@ -244,13 +171,13 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
     };
     for (const Plot& p : plots) {
       const fs::path png = dir / p.png;
-      const std::string error = gnuplot(dir, plots_dir / p.script,
-                                        {{"datafile", fs::absolute(files.frames).string()},
-                                         {"outfile", fs::absolute(png).string()},
-                                         {"runs", p.runs},
-                                         {"plottitle", p.title},
-                                         {"axisname", axis_name}},
-                                        {{"comcol", com_column}});
+      const std::string error = run_gnuplot(dir, plots_dir / p.script,
+                                            {{"datafile", fs::absolute(files.frames).string()},
+                                             {"outfile", fs::absolute(png).string()},
+                                             {"runs", p.runs},
+                                             {"plottitle", p.title},
+                                             {"axisname", axis_name}},
+                                            {{"comcol", com_column}});
       if (error.empty() && fs::exists(png)) {
         files.plots.push_back(png);
         plot_list.emplace_back(p.png, p.caption);
@@ -306,7 +233,7 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
      << ": the first is the recorded run with each step timed alone (sampling "
         "and the failure checks excluded), the others re-run the same steps with nothing else; "
         "repeats stop once a run's stepping has taken "
-     << detail::format("%g", c.timing_budget) << " s. Measured on " << cpu_model() << " ("
+     << detail::format("%g", c.timing_budget) << " s. Measured on " << machine_info().cpu << " ("
      << std::thread::hardware_concurrency()
      << " hardware threads; every run single-threaded), compiler " << __VERSION__ << ".\n\n";
   for (const RunResult& r : c.runs)
@@ -362,7 +289,7 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
   for (const std::string& w : files.warnings) md << "- " << w << "\n";
   md << "\nData: frames.csv (per frame), summary.csv (per run), tracked.csv (tracked "
         "particle).\n";
-  write_file(files.report, md.str());
+  write_file_atomically(files.report, md.str());
   return files;
 }
 

@@ -20,6 +20,7 @@ Dynamics::Dynamics(const Model& model) : model_(model), inverse_mass_(model.size
 
 void Dynamics::forces(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
                       Eigen::Matrix3Xd& F) const {
+  ++evaluations_;
   F = state_independent_force_;
   if (model_.viscous_drag != 0.0) F -= model_.viscous_drag * v;  // course: frottement visqueux
   forces::add_spring_forces(model_.springs, x, v, F);

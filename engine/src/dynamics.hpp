@@ -4,6 +4,7 @@
 // model; each force term is visited only if the model has it.
 
 #include <Eigen/Core>
+#include <cstdint>
 
 #include "ressort/model.hpp"
 
@@ -13,7 +14,7 @@ class Dynamics {
  public:
   explicit Dynamics(const Model& model);
 
-  /// F(x, v), N, into F (3×N, overwritten).
+  /// F(x, v), N, into F (3×N, overwritten). Counted in evaluations().
   void forces(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& F) const;
   /// a = M⁻¹ F(x, v), m/s², into a (3×N, overwritten); zero on pinned particles.
   void acceleration(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
@@ -30,6 +31,9 @@ class Dynamics {
   }
 
   const Model& model() const { return model_; }
+  /// Calls of forces() so far (acceleration() included): the "force evaluations" that the
+  /// work-precision study reports per run (World::force_evaluations()).
+  std::int64_t evaluations() const { return evaluations_; }
   /// 1/m_i, 1/kg; 0 for pinned particles.
   const Eigen::VectorXd& inverse_mass() const { return inverse_mass_; }
 
@@ -37,6 +41,7 @@ class Dynamics {
   const Model& model_;
   Eigen::VectorXd inverse_mass_;
   Eigen::Matrix3Xd state_independent_force_;  // m_i g plus the constant loads, N
+  mutable std::int64_t evaluations_ = 0;      // forces() calls; a counter, not state
 };
 
 }  // namespace ressort

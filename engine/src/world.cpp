@@ -149,6 +149,7 @@ const StepStatus& World::step() {
   const Dynamics& dyn = impl_->dynamics;
   Buffers& buf = impl_->buffers;
   State& next = impl_->next;
+  const std::int64_t evaluations_before = dyn.evaluations();
 
   // The integrator, chosen once per step (never per spring).
   switch (settings_.integrator) {
@@ -195,6 +196,8 @@ const StepStatus& World::step() {
                                           solver_stats_);
     }
   }
+
+  force_evaluations_ += dyn.evaluations() - evaluations_before;
 
   // Blow-up guard (ARCHITECTURE.md §6): the refused state never becomes state().
   const GuardSettings& guard = settings_.guard;

@@ -13,6 +13,7 @@ add_executable(engine_tests
   proximity_test.cpp
   contact_bodies_test.cpp
   implicit_linearization_test.cpp
+  force_evaluations_test.cpp
 )
 target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE ressort::engine GTest::gtest_main ressort_warnings)

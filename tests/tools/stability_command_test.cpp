@@ -1,8 +1,12 @@
 // `ressort stability`: the measured largest stable step of semi-implicit Euler, leapfrog and rk4
 // against 2/ω_max and 2√2/ω_max on the oscillator, a chain and a cloth grid at rest (issue: within
-// 3%); explicit Euler reported unstable at every h; implicit Euler stable at the largest h.
+// 3%); explicit Euler reported unstable at every h; implicit Euler stable at the largest h; the
+// plot (stability.png, stability.svg) beside the CSV when gnuplot is on the PATH.
+#include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "cli_fixture.hpp"
 
@@ -40,12 +44,17 @@ void expect_study_matches_theory(const fs::path& csv) {
             std::string::npos);
 }
 
-// The oscillator at 1 µm from rest: the study probes the linear regime (see stability_command.cpp).
+// The oscillator as shipped (10% stretch) and at 1 µm from rest. The shipped one is the case
+// that an energy criterion gets wrong: rk4 above its limit blows up within a few steps and
+// saturates (the particle passes its pin), its energy bounded; the growth of a perturbation
+// is still seen (stability_command.cpp).
 TEST_F(RunCommand, StabilityOfTheOscillatorMatchesTheory) {
-  const Result r = ressort("stability " + quote(oscillator) +
-                           " --set '/particles/1/position=[1.000001,0,0]' --out s");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  expect_study_matches_theory(work() / "s" / "stability.csv");
+  for (const char* start : {"", " --set '/particles/1/position=[1.000001,0,0]'"}) {
+    const Result r = ressort("stability " + quote(oscillator) + start + " --out s");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    SCOPED_TRACE(start);
+    expect_study_matches_theory(work() / "s" / "stability.csv");
+  }
 }
 
 TEST_F(RunCommand, StabilityOfAChainAndAClothGridAtRestMatchesTheory) {
@@ -55,6 +64,32 @@ TEST_F(RunCommand, StabilityOfAChainAndAClothGridAtRestMatchesTheory) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     expect_study_matches_theory(work() / name / "stability.csv");
   }
+}
+
+// The plot beside the CSV, in both formats, when gnuplot is there to draw it. The hidden data and
+// driver files are gone afterwards.
+TEST_F(RunCommand, StabilityPlotsThePngAndSvg) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gnuplot is not on the PATH (tools/setup installs gnuplot-nox)";
+  const Result r = ressort("stability " + quote(oscillator) + " --out s");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const fs::path dir = work() / "s";
+  EXPECT_NE(r.out.find("wrote " + (fs::path("s") / "stability.png").string() + "\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("wrote " + (fs::path("s") / "stability.svg").string() + "\n"),
+            std::string::npos)
+      << r.out;
+  const std::string png = read_text(dir / "stability.png");
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_NE(read_text(dir / "stability.svg").find("<svg"), std::string::npos);
+  std::vector<std::string> files;
+  for (const auto& entry : fs::directory_iterator(dir))
+    files.push_back(entry.path().filename().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(files, (std::vector<std::string>{"stability.csv", "stability.png", "stability.svg"}));
 }
 
 TEST_F(RunCommand, StabilityBadInput) {

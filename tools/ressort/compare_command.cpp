@@ -8,14 +8,11 @@
 #include <optional>
 
 #include "output_dir.hpp"
+#include "plots_dir.hpp"
 #include "ressort/compare/comparison.hpp"
 #include "ressort/compare/report.hpp"
 #include "ressort/scene/scene_loader.hpp"
 #include "run_command.hpp"
-
-#ifndef RESSORT_PLOTS_DIR
-#define RESSORT_PLOTS_DIR "tools/plots"
-#endif
 
 namespace ressort::cli {
 
@@ -24,13 +21,6 @@ namespace {
 int error(int code, const std::string& message) {
   std::cerr << "ressort: error: " << message << '\n';
   return code;
-}
-
-/// Where the gnuplot scripts are: $RESSORT_PLOTS_DIR, else the source tree's tools/plots.
-std::filesystem::path plots_dir() {
-  if (const char* env = std::getenv("RESSORT_PLOTS_DIR"); env != nullptr && *env != '\0')
-    return env;
-  return RESSORT_PLOTS_DIR;
 }
 
 std::string per_step(double s) {

@@ -8,6 +8,7 @@
 #include "info_command.hpp"
 #include "run_command.hpp"
 #include "stability_command.hpp"
+#include "sweep_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Ressort: particle/spring networks, stepped by the integrators of the course",
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   CLI::App* stability = ressort::cli::add_stability_command(app, stability_options);
   ressort::cli::CompareOptions compare_options;
   CLI::App* compare = ressort::cli::add_compare_command(app, compare_options);
+  ressort::cli::SweepCommandOptions sweep_options;
+  CLI::App* sweep = ressort::cli::add_sweep_command(app, sweep_options);
 
   try {
     app.parse(argc, argv);
@@ -37,5 +40,6 @@ int main(int argc, char** argv) {
   if (info->parsed()) return ressort::cli::info_command(info_options);
   if (stability->parsed()) return ressort::cli::stability_command(stability_options);
   if (compare->parsed()) return ressort::cli::compare_command(compare_options);
+  if (sweep->parsed()) return ressort::cli::sweep_command(sweep_options);
   return ressort::cli::exit_bad_input;  // unreachable: require_subcommand(1)
 }

@@ -3,6 +3,7 @@
 /// A world steps one network: it owns the state and the integrator's work arrays, and reads a
 /// shared immutable Model.
 
+#include <cstdint>
 #include <memory>
 
 #include "ressort/energy.hpp"
@@ -107,6 +108,13 @@ class World {
   const StepStatus& status() const { return status_; }
   /// Implicit-solver counters (zero for the explicit integrators).
   const SolverStats& solver_stats() const { return solver_stats_; }
+  /// Evaluations of the forces F(x, v) made by step() so far: 1 per step for the Euler schemes,
+  /// Störmer–Verlet, leapfrog and Taylor-2 (which adds one Jacobian product), 2 for midpoint and
+  /// Heun, 4 for rk4, 1 for implicit Euler (its Jacobian assembly and CG iterations, contact
+  /// re-solves included, are counted in solver_stats()). Störmer–Verlet and leapfrog reuse the
+  /// last step's a(x), so they pay one more after each restart. Diagnostics (residual(),
+  /// contact_forces()) are not counted.
+  std::int64_t force_evaluations() const { return force_evaluations_; }
   /// ω_max of the network at its initial state, rad/s (computed on first use).
   double omega_max() const;
 
@@ -125,6 +133,7 @@ class World {
   State state_;
   StepStatus status_;
   SolverStats solver_stats_;
+  std::int64_t force_evaluations_ = 0;
   std::unique_ptr<Impl> impl_;
 };
 

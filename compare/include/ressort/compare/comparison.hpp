@@ -14,6 +14,7 @@
 #include "ressort/compare/bullet_network.hpp"
 #include "ressort/compare/classic_calibration.hpp"
 #include "ressort/compare/metrics.hpp"
+#include "ressort/compare/recorded_run.hpp"
 #include "ressort/compare/reference.hpp"
 #include "ressort/compare/run_spec.hpp"
 #include "ressort/scene/scene.hpp"
@@ -36,25 +37,6 @@ struct ComparisonOptions {
   double reference_budget = 30.0;           ///< wall time the rk4 reference may take, s
   /// Called with one line as each stage ends (progress on the command line); may be empty.
   std::function<void(const std::string&)> progress;
-};
-
-/// One run's outcome.
-struct RunResult {
-  RunSpec spec;                                 ///< engine and scheme
-  double dt = 0.0;                              ///< step, s
-  std::int64_t planned_steps = 0;               ///< round(duration / dt)
-  std::int64_t steps = 0;                       ///< steps taken (fewer after a failure)
-  double wall_s_per_step = 0.0;                 ///< median over the timing repeats, s
-  std::vector<double> wall_s_per_step_repeats;  ///< each repeat's time per step, s
-  /// "ok", or the first failure the FailureMonitor saw ("non-finite", "out-of-bounds",
-  /// "bbox-growth", "energy-rise"), for both engines alike
-  std::string status = "ok";
-  std::string message;                ///< one line about the failure, or empty
-  std::string solver;                 ///< e.g. CG iterations per step of implicit-euler, or empty
-  Trajectory trajectory;              ///< sampled frames (up to a failure)
-  std::vector<FrameMetrics> metrics;  ///< per frame, against the reference
-  double final_rms_error = 0.0;       ///< rms_error of the last frame sampled
-  double max_rms_error = 0.0;         ///< largest rms_error over the frames sampled
 };
 
 /// A finished comparison.

@@ -1,0 +1,325 @@
+#include "ressort/compare/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "ressort/compare/classic_calibration.hpp"
+#include "ressort/compare/failure_monitor.hpp"
+#include "ressort/compare/frame_schedule.hpp"
+#include "ressort/compare/metrics.hpp"
+#include "ressort/compare/recorded_run.hpp"
+#include "ressort/stability.hpp"
+#include "text.hpp"
+
+namespace ressort::compare {
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::int64_t power_of_two(int k) { return std::int64_t{1} << k; }
+
+/// Relative cost of one step, for the progress estimate only (force evaluations, roughly).
+double cost_per_step(const RunSpec& spec) {
+  if (spec.engine == Engine::bullet) return 2.0;
+  switch (spec.integrator) {
+    case Integrator::midpoint:
+    case Integrator::heun:
+      return 2.0;
+    case Integrator::rk4:
+      return 4.0;
+    case Integrator::implicit_euler:
+      return 6.0;
+    default:
+      return 1.0;
+  }
+}
+
+// Bullet keeps process-wide state (its profiler's roots, the soft-body world's static solver
+// tables): its runs are taken one at a time, whatever the thread count. ressort's worlds share
+// nothing.
+std::mutex& bullet_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+/// The rk4 reference, refined deterministically (its step depends on the scene and the options
+/// only, never on the runs or on the shard, so every shard measures against the same one).
+SweepReference rk4_sweep_reference(const Scene& scene, const SweepOptions& options,
+                                   const std::vector<std::int64_t>& frames, const ErrorNorm& norm,
+                                   Trajectory& out) {
+  SweepReference ref;
+  ref.kind = "rk4";
+  const double h = options.dt_max;
+  const std::int64_t finest = power_of_two(options.halvings + 6);  // dt_max / 2^halvings / 64
+  // Start at dt_max / 2, or finer where rk4 is unstable at the initial ω_max (0.9 of its limit).
+  std::int64_t refine = 2;
+  {
+    WorldSettings probe = scene.settings;
+    probe.integrator = Integrator::rk4;
+    const World w(scene.model, scene.initial, probe);
+    const std::optional<double> stable = stable_step(Integrator::rk4, w.omega_max());
+    while (stable && refine < finest && h / static_cast<double>(refine) > 0.9 * *stable)
+      refine *= 2;
+  }
+  Trajectory coarse = rk4_trajectory(scene.model, scene.initial, scene.settings, h, refine, frames);
+  double previous_change = INFINITY;
+  for (;;) {
+    Trajectory fine =
+        rk4_trajectory(scene.model, scene.initial, scene.settings, h, 2 * refine, frames);
+    const bool complete = coarse.failure.empty() && fine.failure.empty();
+    double change = 0.0;
+    if (complete)
+      for (std::size_t f = 0; f < frames.size(); ++f)
+        change = std::max(change, rms_distance(norm, coarse.x[f], fine.x[f]));
+    ref.dt = h / static_cast<double>(2 * refine);
+    const bool converged = complete && change <= options.reference_tolerance;
+    // Halving no longer shrinks the change (by at least a quarter): rounding, or a motion that
+    // is not smooth enough for rk4, sets the floor; finer steps would only cost.
+    const bool stalled = complete && change > 0.75 * previous_change;
+    if (converged || stalled || 2 * refine >= finest) {
+      if (!complete) {
+        ref.kind = "none";
+        ref.description = detail::format(
+            "no reference: ressort rk4 failed down to h = %.6g s (%s); errors are not measured",
+            ref.dt, (fine.failure.empty() ? coarse.failure : fine.failure).c_str());
+        return ref;
+      }
+      ref.error_bound = change;
+      ref.description = detail::format(
+          "ressort rk4 at h = %.6g s (dt_max / %lld); halving its step moves it by %.3g "
+          "(RMS / D, max over frames)%s, an upper bound on its own error: errors below 10x "
+          "that are not measured",
+          ref.dt, static_cast<long long>(2 * refine), change,
+          converged
+              ? detail::format(", within the tolerance %.3g", options.reference_tolerance).c_str()
+          : stalled
+              ? detail::format(", NOT within the tolerance %.3g: halving no longer shrinks it "
+                               "(rounding, or a motion not smooth enough for rk4)",
+                               options.reference_tolerance)
+                    .c_str()
+              : detail::format(", NOT within the tolerance %.3g at the finest step allowed "
+                               "(dt_max / 2^halvings / 64)",
+                               options.reference_tolerance)
+                    .c_str());
+      out = std::move(fine);
+      return ref;
+    }
+    if (complete) previous_change = change;
+    coarse = std::move(fine);
+    refine *= 2;
+  }
+}
+
+/// A finished run, before it is scored against the reference.
+struct Outcome {
+  RunResult run;
+  double wall_s = 0.0;
+};
+
+Outcome run_job(const Scene& scene, const SweepOptions& options, const SweepJob& job,
+                const std::vector<std::int64_t>& frames) {
+  const double h = options.dt_max / static_cast<double>(power_of_two(job.halving));
+  std::vector<std::int64_t> steps = frames;
+  for (std::int64_t& n : steps) n *= power_of_two(job.halving);
+  std::unique_lock<std::mutex> bullet_lock;
+  BulletOptions bullet = options.bullet;
+  if (job.spec.engine == Engine::bullet) {
+    bullet_lock = std::unique_lock<std::mutex>(bullet_mutex());
+    // The classic world's stiffness is calibrated for each step (classic_calibration.hpp).
+    if (job.spec.bullet == BulletMode::classic)
+      bullet.classic_stiffness_scale =
+          calibrate_classic(scene.model, scene.initial, h, options.bullet).scale;
+  }
+  Outcome o;
+  o.run = record_run(scene, job.spec, h, steps, bullet);
+  // The recorded run is the warm-up; the repeats time the simulation alone. A failed run is not
+  // plotted: its recorded time is kept without repeats.
+  double per_step = o.run.wall_s_per_step_repeats.empty() ? 0.0 : o.run.wall_s_per_step_repeats[0];
+  if (o.run.status == "ok" && o.run.steps > 0) {
+    std::vector<double> repeats;
+    for (int r = 0; r < options.repeats; ++r)
+      repeats.push_back(time_run(scene, job.spec, h, o.run.steps, bullet));
+    per_step = median(repeats);
+  }
+  o.wall_s = per_step * static_cast<double>(o.run.steps);
+  return o;
+}
+
+std::string scheme_column(const RunSpec& spec) {
+  return spec.engine == Engine::bullet ? "bullet:" + spec.scheme_name() : spec.scheme_name();
+}
+
+/// The largest coordinate of the initial state over D: positions far from the origin round to
+/// ε|x| per step.
+double position_scale(const Scene& scene, const ErrorNorm& norm) {
+  const double largest = scene.initial.x.size() > 0 ? scene.initial.x.cwiseAbs().maxCoeff() : 0.0;
+  return std::max(1.0, largest / norm.diagonal);
+}
+
+SweepPoint score(const Scene& scene, const SweepJob& job, const Outcome& o,
+                 const SweepReference& reference, const Trajectory& ref, const ErrorNorm& norm,
+                 double energy_scale, double roundoff_per_step) {
+  SweepPoint p;
+  p.scene = scene.name;
+  p.integrator = scheme_column(job.spec);
+  p.dt = o.run.dt;
+  p.steps = o.run.steps;
+  p.force_evals = o.run.force_evaluations;
+  p.wall_s = o.wall_s;
+  if (o.run.status != "ok") {
+    p.status = detail::format("unstable at step %lld (t = %.6g s): %s",
+                              static_cast<long long>(o.run.steps),
+                              static_cast<double>(o.run.steps) * o.run.dt, o.run.status.c_str());
+    return p;
+  }
+  p.status = "ok";
+  if (reference.kind == "none") return p;
+  const Trajectory& tr = o.run.trajectory;
+  double worst = 0.0;
+  for (std::size_t f = 0; f < tr.x.size(); ++f)
+    worst = std::max(worst, rms_distance(norm, tr.x[f], ref.x[f]));
+  p.err_max = worst;
+  p.err_final = rms_distance(norm, tr.x.back(), ref.x.back());
+  p.energy_drift = (tr.energy.back() - ref.energy.back()) / energy_scale;
+  // Errors that cannot be told from the reference's own, or from rounding, are listed, not
+  // measured (PHYSICS.md §6).
+  if (worst < 10.0 * reference.error_bound) {
+    p.status = "ok (below reference accuracy)";
+  } else if (worst < 10.0 * roundoff_per_step * static_cast<double>(p.steps)) {
+    p.status = "ok (round-off)";
+  }
+  return p;
+}
+
+}  // namespace
+
+std::vector<SweepJob> sweep_jobs(const SweepOptions& options) {
+  std::vector<SweepJob> jobs;
+  for (const RunSpec& spec : options.runs)
+    for (int k = 0; k <= options.halvings; ++k) jobs.push_back({spec, k});
+  return jobs;
+}
+
+void check_sweep_options(const Scene& scene, const SweepOptions& options) {
+  if (!(options.dt_max > 0.0) || !std::isfinite(options.dt_max))
+    throw std::invalid_argument(
+        detail::format("--dt-max must be a positive step in seconds, "
+                       "got %g",
+                       options.dt_max));
+  if (options.halvings < 0 || options.halvings > 24)
+    throw std::invalid_argument("--halvings must be between 0 and 24");
+  if (options.repeats < 1) throw std::invalid_argument("--repeats must be at least 1");
+  if (options.threads < 1) throw std::invalid_argument("--threads must be at least 1");
+  if (options.shards < 1 || options.shard < 1 || options.shard > options.shards)
+    throw std::invalid_argument(detail::format(
+        "--shard %d/%d: the slice must be I/N with 1 <= I <= N", options.shard, options.shards));
+  if (options.runs.empty()) throw std::invalid_argument("no scheme to sweep (--integrators)");
+  const double n = scene.duration / options.dt_max;
+  if (n < 0.5 || std::abs(n - std::round(n)) > 1e-9 * n)
+    throw std::invalid_argument(detail::format(
+        "--dt-max %.9g s does not divide the scene's duration %.9g s (%.6g steps): every step "
+        "of the sweep must end the run at the same time; choose dt_max = duration / n",
+        options.dt_max, scene.duration, n));
+}
+
+Sweep run_sweep(const Scene& scene, const SweepOptions& options) {
+  check_sweep_options(scene, options);  // everything is checked before anything runs
+  const double n = scene.duration / options.dt_max;
+  Sweep sweep;
+  sweep.scene = scene.name;
+  sweep.duration = scene.duration;
+  sweep.dt_max = options.dt_max;
+  sweep.halvings = options.halvings;
+  sweep.repeats = options.repeats;
+  sweep.threads = options.threads;
+  sweep.shard = options.shard;
+  sweep.shards = options.shards;
+  const std::vector<std::int64_t> frames =
+      frame_steps(scene.duration, scene.frame_rate, options.dt_max);
+  sweep.frames = frames.size();
+  const ErrorNorm norm = make_error_norm(scene.model, scene.initial, {});
+
+  // This shard's jobs, then the order they are run in: the costliest first, so that the threads
+  // finish together (the order of the results does not depend on it).
+  std::vector<SweepJob> jobs;
+  const std::vector<SweepJob> all = sweep_jobs(options);
+  for (std::size_t j = 0; j < all.size(); ++j)
+    if (static_cast<int>(j % static_cast<std::size_t>(options.shards)) == options.shard - 1)
+      jobs.push_back(all[j]);
+  std::vector<double> cost(jobs.size());
+  double total = 0.0;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    cost[j] = n * static_cast<double>(power_of_two(jobs[j].halving)) * cost_per_step(jobs[j].spec) *
+              (1.0 + options.repeats);
+    total += cost[j];
+  }
+  std::vector<std::size_t> order(jobs.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+
+  // The reference is one more task, first in line: exact, or rk4 refined (as costly as a
+  // fine rk4 run, about 4 (halvings + 1) of the cheapest jobs).
+  const std::optional<AnalyticSolution> exact =
+      analytic_solution(scene.model, scene.initial, scene.duration);
+  Trajectory ref;
+  const auto compute_reference = [&] {
+    if (exact) {
+      sweep.reference.kind = "analytic";
+      sweep.reference.description = exact->description;
+      ref = sample_analytic(*exact, scene.model, frames, options.dt_max);
+    } else {
+      sweep.reference = rk4_sweep_reference(scene, options, frames, norm, ref);
+    }
+  };
+
+  std::vector<Outcome> outcomes(jobs.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex report;
+  double done = 0.0;
+  std::exception_ptr failure;
+  const auto worker = [&] {
+    for (std::size_t task = next++; task <= jobs.size(); task = next++) {
+      try {
+        if (task == 0) {
+          compute_reference();
+          continue;
+        }
+        const std::size_t j = order[task - 1];
+        outcomes[j] = run_job(scene, options, jobs[j], frames);
+        const std::lock_guard<std::mutex> lock(report);
+        done += cost[j];
+        if (options.progress) options.progress(done, total);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(report);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < options.threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  const double scale = guard_energy_scale(scene.model, scene.initial);
+  const double energy_scale = scale > 0.0 ? scale : 1.0;  // 1 J for a scene without energy
+  const double roundoff = std::numeric_limits<double>::epsilon() * position_scale(scene, norm);
+  for (std::size_t j = 0; j < jobs.size(); ++j)
+    sweep.points.push_back(
+        score(scene, jobs[j], outcomes[j], sweep.reference, ref, norm, energy_scale, roundoff));
+  return sweep;
+}
+
+}  // namespace ressort::compare
