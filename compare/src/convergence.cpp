@@ -54,18 +54,21 @@ std::vector<ConvergenceOrder> convergence_orders(const std::vector<SweepPoint>& 
       }
       o.halvings = static_cast<int>(longest);
       o.note = detail::format(
-          "fewer than %d consecutive halvings measured (%zu): unstable, below the reference's "
-          "accuracy or at round-off elsewhere",
+          "fewer than %d consecutive halvings measured (%zu): the other points are unstable or "
+          "below the reference's accuracy or at round-off",
           kOrderHalvings, longest);
       orders.push_back(o);
       continue;
     }
-    double final_sum = 0.0, max_sum = 0.0;
+    double final_sum = 0.0, max_sum = 0.0, lowest = INFINITY, highest = -INFINITY;
     bool final_ok = true;
     for (std::size_t k = best_begin; k + 1 < best_end; ++k) {
       const SweepPoint& a = *measured[k];
       const SweepPoint& b = *measured[k + 1];
-      max_sum += std::log2(*a.err_max / *b.err_max);
+      const double local = std::log2(*a.err_max / *b.err_max);
+      max_sum += local;
+      lowest = std::min(lowest, local);
+      highest = std::max(highest, local);
       if (*a.err_final > 0.0 && *b.err_final > 0.0) {
         final_sum += std::log2(*a.err_final / *b.err_final);
       } else {
@@ -77,6 +80,14 @@ std::vector<ConvergenceOrder> convergence_orders(const std::vector<SweepPoint>& 
     if (final_ok) o.order_final = final_sum / kOrderHalvings;
     o.dt_max = measured[best_begin]->dt;
     o.dt_min = measured[best_end - 1]->dt;
+    // Local orders that disagree by more than half an order: the coarsest pairs are outside the
+    // asymptotic regime (typically a step near the stability limit). The mean is still
+    // reported; a sweep with more halvings measures the order.
+    if (highest - lowest > 0.5)
+      o.note = detail::format(
+          "local orders from %.2f to %.2f: not yet asymptotic at the coarsest steps (add "
+          "halvings)",
+          lowest, highest);
     orders.push_back(o);
   }
   return orders;

@@ -264,6 +264,10 @@ Sweep run_sweep(const Scene& scene, const SweepOptions& options) {
               (1.0 + options.repeats);
     total += cost[j];
   }
+  // The reference counts as about two rk4 runs at the finest step (a rough guess, for the ETA).
+  const double reference_cost = 2.0 * n * static_cast<double>(power_of_two(options.halvings)) *
+                                cost_per_step(RunSpec{Engine::ressort, Integrator::rk4});
+  total += reference_cost;
   std::vector<std::size_t> order(jobs.size());
   for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
   std::stable_sort(order.begin(), order.end(),
@@ -294,6 +298,9 @@ Sweep run_sweep(const Scene& scene, const SweepOptions& options) {
       try {
         if (task == 0) {
           compute_reference();
+          const std::lock_guard<std::mutex> lock(report);
+          done += reference_cost;
+          if (options.progress) options.progress(done, total);
           continue;
         }
         const std::size_t j = order[task - 1];

@@ -117,7 +117,8 @@ std::string run_info_json(const Sweep& s, const SweepProvenance& p) {
 std::string orders_csv(const std::string& scene, const std::vector<ConvergenceOrder>& orders) {
   std::string out = std::string(kOrdersHeader) + "\n";
   for (const ConvergenceOrder& o : orders) {
-    out += detail::format("%s,%s,%d,%s,%s,%d,%s,%s,%s\n", scene.c_str(), o.integrator.c_str(),
+    // The note is free text: quoted (RFC 4180), as stability.csv's.
+    out += detail::format("%s,%s,%d,%s,%s,%d,%s,%s,\"%s\"\n", scene.c_str(), o.integrator.c_str(),
                           o.theory, optional_g17(o.order_final).c_str(),
                           optional_g17(o.order_max).c_str(), o.halvings,
                           o.order_max ? g17(o.dt_min).c_str() : "",

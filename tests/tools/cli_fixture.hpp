@@ -83,10 +83,14 @@ class RunCommand : public ::testing::Test {
 
   /// Runs `ressort <args>` (arguments already quoted) in work().
   Result ressort(const std::string& args) const {
+    return shell(quote(cli.string()) + " " + args);
+  }
+
+  /// Runs a shell command line in work(), capturing its stdout and stderr.
+  Result shell(const std::string& line) const {
     const fs::path out = logs() / "stdout", err = logs() / "stderr";
-    const std::string command = "cd " + quote(work().string()) + " && " + quote(cli.string()) +
-                                " " + args + " >" + quote(out.string()) + " 2>" +
-                                quote(err.string());
+    const std::string command = "cd " + quote(work().string()) + " && " + line + " >" +
+                                quote(out.string()) + " 2>" + quote(err.string());
     const int status = std::system(command.c_str());
     Result result;
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -176,6 +176,21 @@ TEST_F(RunCommand, SweepPlotsThePngAndSvgAndRecordsTheMachine) {
     EXPECT_NE(entry.path().filename().string().front(), '.') << entry.path();
 }
 
+// On a terminal the progress is a bar with an ETA, redrawn in place. util-linux `script` gives
+// the command a pseudo-terminal (its output, the terminal's, lands in the typescript file).
+TEST_F(RunCommand, SweepDrawsAProgressBarOnATerminal) {
+  if (std::system("command -v script > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "util-linux script is not on the PATH: no pseudo-terminal to test with";
+  const std::string command = quote(cli.string()) + " sweep " + quote(oscillator) +
+                              " --halvings 2 --repeats 1 --out bar";
+  const Result r = shell("script -qec " + quote(command) + " typescript");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const std::string screen = read_text(work() / "typescript");
+  EXPECT_NE(screen.find("\r  sweep ["), std::string::npos) << screen;
+  EXPECT_NE(screen.find("] 100%  ETA"), std::string::npos) << screen;
+  EXPECT_EQ(screen.find("of the work done"), std::string::npos) << "no 10% lines on a terminal";
+}
+
 TEST_F(RunCommand, SweepBadInput) {
   // A step that does not divide the duration (2 s).
   expect_bad_input(ressort("sweep " + quote(oscillator) + " --dt-max 0.3"),

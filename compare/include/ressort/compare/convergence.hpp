@@ -22,7 +22,9 @@ struct ConvergenceOrder {
   int halvings = 0;     ///< pairs averaged (at most kOrderHalvings)
   double dt_min = 0.0;  ///< the finest step of those pairs, s
   double dt_max = 0.0;  ///< the coarsest, s
-  std::string note;     ///< why there is no order, or ""
+  /// why there is no order, or that the local orders of the pairs averaged disagree by more
+  /// than 0.5 (not yet asymptotic); "" otherwise
+  std::string note;
 };
 
 /// Halvings averaged per order: the finest four, the asymptotic end of the sweep (PHYSICS.md §6:
