@@ -104,9 +104,14 @@ TEST_F(RunCommand, SweepOrdersOnTheOscillatorMatchTheory) {
   EXPECT_GE(unstable, 2);
   EXPECT_GE(roundoff, 1);
   for (const char* file : {"run_info.json", "orders.csv"}) EXPECT_TRUE(fs::exists(dir / file));
-  // A line per 10% of the work on stderr when it is not a terminal.
+  // A line per 10% of the work on stderr when it is not a terminal: at most ten (a run that
+  // takes the total past several tenths at once gives one line), ending at 100%.
   EXPECT_NE(r.err.find("sweep: 100% of the work done"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("sweep:  10% of the work done"), std::string::npos) << r.err;
+  std::size_t lines_of_progress = 0;
+  for (const std::string& line : split(r.err, '\n'))
+    if (line.find("% of the work done after ") != std::string::npos) ++lines_of_progress;
+  EXPECT_GE(lines_of_progress, 2u) << r.err;
+  EXPECT_LE(lines_of_progress, 10u) << r.err;
 }
 
 TEST_F(RunCommand, SweepResultsDoNotDependOnTheThreadCountOrOnSharding) {
