@@ -37,6 +37,7 @@ add_library(ressort_compare
   src/gnuplot.cpp
   src/output_file.cpp
   src/machine.cpp
+  src/intersections.cpp
 )
 add_library(ressort::compare ALIAS ressort_compare)
 set_target_properties(ressort_compare PROPERTIES EXPORT_NAME compare OUTPUT_NAME ressort_compare)
@@ -45,9 +46,12 @@ target_include_directories(ressort_compare
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Imported targets' include directories are SYSTEM for their consumers, so Bullet's own warnings
 # do not trip -Werror here.
+# CGAL (header-only, Debian's libcgal-dev) decides triangle intersections exactly for the
+# independent count of compare/intersections.hpp; private, like Bullet.
+find_package(CGAL REQUIRED)
 target_link_libraries(ressort_compare
   PUBLIC ressort::engine ressort::scene
-  PRIVATE PkgConfig::BULLET_FLOAT64 ressort_warnings)
+  PRIVATE PkgConfig::BULLET_FLOAT64 CGAL::CGAL ressort_warnings)
 
 # What measurements record about the build (run_info.json, report.md): build type, flags, and the
 # git commit, refreshed at every build by a script that rewrites its output only on a change.

@@ -14,6 +14,8 @@ add_library(ressort_engine
   src/contacts/collider.cpp
   src/contacts/contact_solver.cpp
   src/contacts/proximity.cpp
+  src/collide/collision_solver.cpp
+  src/collide/geometry.cpp
   src/forces/gravitation.cpp
   src/forces/springs.cpp
   src/forces/wind.cpp

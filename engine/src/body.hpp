@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "collide/collision_solver.hpp"
 #include "dynamics.hpp"
 #include "integrators/implicit_euler.hpp"
 #include "integrators/integrators.hpp"
@@ -119,6 +120,11 @@ struct Body {
   mutable Eigen::Matrix3Xd reaction;  // N
   mutable Eigen::Matrix3Xd scratch;   // N
   std::int64_t step_evaluations = 0;  // F(x, v) evaluations made by steps (not diagnostics)
+  // Contact with other bodies and itself (BodyDef::collision); edges built when it is on.
+  CollisionSettings collision;
+  collide::SurfaceEdges edges;
+  std::vector<char> collided;  // particles a collision moved in the last step
+  bool collides() const { return collision.with_bodies || collision.self; }
 };
 
 }  // namespace ressort

@@ -67,6 +67,29 @@ Issue unit_vector(const std::string& path, const Eigen::Vector3d& n, std::string
   return DefinitionIssue{path, "must be a unit vector", render(n), std::string(fix)};
 }
 
+// Friction and restitution of a collider (prefix "") or of a body's collision surface.
+Issue check_surface(const std::string& prefix, const Surface& s) {
+  if (auto bad = non_negative(prefix + "/static_friction", s.static_friction,
+                              "static friction coefficient μs, >= 0, default 0"))
+    return bad;
+  if (auto bad = non_negative(prefix + "/dynamic_friction", s.dynamic_friction,
+                              "dynamic friction coefficient μd, >= 0, default 0"))
+    return bad;
+  // Course: sliding friction never exceeds the static limit.
+  if (s.dynamic_friction > s.static_friction)
+    return DefinitionIssue{prefix + "/dynamic_friction",
+                           "must be <= static_friction (" + render(s.static_friction) + ")",
+                           render(s.dynamic_friction),
+                           "μd <= μs: lower dynamic_friction or raise static_friction"};
+  if (auto bad = non_negative(prefix + "/restitution", s.restitution,
+                              "restitution e in [0, 1], default 0"))
+    return bad;
+  if (s.restitution > 1.0)
+    return DefinitionIssue{prefix + "/restitution", "must be <= 1 (a bounce cannot add energy)",
+                           render(s.restitution), "restitution e in [0, 1], default 0"};
+  return {};
+}
+
 }  // namespace
 
 std::optional<DefinitionIssue> check_body(const BodyDef& body) {
@@ -196,6 +219,10 @@ std::optional<DefinitionIssue> check_body(const BodyDef& body) {
   if (auto bad = non_negative("/aerodynamics/lift", body.aerodynamics.lift,
                               "lift coefficient C_l, >= 0, e.g. 0.5"))
     return bad;
+  if (auto bad = positive("/collision/thickness", body.collision.thickness,
+                          "distance kept between surfaces in m, > 0, e.g. 0.005"))
+    return bad;
+  if (auto bad = check_surface("/collision", body.collision.surface)) return bad;
   return {};
 }
 
@@ -234,23 +261,7 @@ std::optional<DefinitionIssue> check_collider(const ColliderDef& c) {
       },
       c.shape);
   if (shape) return shape;
-  const Surface& s = c.surface;
-  if (auto bad = non_negative("/static_friction", s.static_friction,
-                              "static friction coefficient μs, >= 0, default 0"))
-    return bad;
-  if (auto bad = non_negative("/dynamic_friction", s.dynamic_friction,
-                              "dynamic friction coefficient μd, >= 0, default 0"))
-    return bad;
-  // Course: sliding friction never exceeds the static limit.
-  if (s.dynamic_friction > s.static_friction)
-    return DefinitionIssue{
-        "/dynamic_friction", "must be <= static_friction (" + render(s.static_friction) + ")",
-        render(s.dynamic_friction), "μd <= μs: lower dynamic_friction or raise static_friction"};
-  if (auto bad = non_negative("/restitution", s.restitution, "restitution e in [0, 1], default 0"))
-    return bad;
-  if (s.restitution > 1.0)
-    return DefinitionIssue{"/restitution", "must be <= 1 (a bounce cannot add energy)",
-                           render(s.restitution), "restitution e in [0, 1], default 0"};
+  if (auto bad = check_surface("", c.surface)) return bad;
   if (auto bad = finite("/velocity", c.velocity, "collider velocity [vx, vy, vz] in m/s"))
     return bad;
   return {};

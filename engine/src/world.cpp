@@ -6,6 +6,8 @@
 #include <atomic>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -30,6 +32,26 @@ std::uint16_t next_world_id() {
 std::string handle_text(const char* kind, std::uint32_t index, std::uint16_t generation) {
   return std::string(kind) + " handle {index " + std::to_string(index) + ", generation " +
          std::to_string(generation) + "}";
+}
+
+// Self-collision keeps non-adjacent elements `thickness` apart: in a flat cloth, a vertex is
+// about 0.7 of an edge from the nearest triangle it is not a corner of, so a thickness of half
+// the shortest surface edge or more would push the cloth apart within itself.
+void check_self_thickness(const Body& b) {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const auto& e : b.edges.edges)
+    shortest =
+        std::min(shortest, (b.surface.at(b.state.x, e[0]) - b.surface.at(b.state.x, e[1])).norm());
+  if (b.collision.thickness < 0.5 * shortest) return;
+  char value[32], limit[32];
+  std::snprintf(value, sizeof value, "%g", b.collision.thickness);
+  std::snprintf(limit, sizeof limit, "%g", 0.5 * shortest);
+  throw DefinitionError(
+      "body definition",
+      DefinitionIssue{"/collision/thickness",
+                      std::string("must be below half the shortest surface edge (") + limit +
+                          " m) for self-collision",
+                      value, "a thinner collision thickness, or a finer mesh"});
 }
 
 // A frame of n·h is n steps even when frame_dt / h rounds just below n (1e-9 of a step).
@@ -68,6 +90,9 @@ struct World::Impl {
   std::vector<BodyEvent> events;
   SolverStats solver_stats;
   std::optional<SurfaceHit> grab;
+  collide::CollisionSolver collision_solver;
+  std::vector<collide::CollisionBody> participants;
+  collide::CollisionReport collision_report;
 
   // --- handles ---
   Body& body(BodyId id) const {
@@ -161,8 +186,9 @@ struct World::Impl {
 
   // --- stepping ---
 
-  // One internal step of body b into b.next; returns the guard's verdict.
-  GuardVerdict advance(Body& b, double h, std::int64_t next_step, double next_t) {
+  // One internal step of body b into b.next, with the supports' projection; the guard judges it
+  // after the collisions (step_once).
+  void integrate(Body& b, double h, std::int64_t next_step, double next_t) {
     const Dynamics& dyn = *b.dynamics;
     const std::int64_t evaluations_before = dyn.evaluations();
     Buffers& buf = b.buffers;
@@ -218,12 +244,47 @@ struct World::Impl {
     if (!colliders.empty()) {
       b.contacts = contacts::resolve_contacts(*b.model, colliders, b.state, next, h, b.touched);
       if (b.contacts > 0) buf.history_valid = false;
-      if (b.contacts > 0 && settings.integrator == Integrator::implicit_euler) {
-        b.implicit->resolve_with_fixed(b.touched, b.state, next, h, settings.solver, solver_stats);
-      }
     }
     b.step_evaluations += dyn.evaluations() - evaluations_before;
-    return b.guard.check(*b.model, next);
+  }
+
+  // Contact between bodies and within bodies (collide/collision_solver.hpp), over the bodies
+  // that have it on; returns whether any particle was moved.
+  bool collide(double h) {
+    participants.clear();
+    int with_bodies = 0;
+    bool self = false;
+    each_body([&](Body& b) {
+      if (!b.collides()) return;
+      with_bodies += b.collision.with_bodies;
+      self = self || b.collision.self;
+      participants.push_back(
+          {b.model.get(), &b.surface, &b.edges, &b.collision, &b.state, &b.next, &b.collided});
+    });
+    if (!self && with_bodies < 2) return false;
+    const collide::CollisionReport r = collision_solver.solve(participants, h);
+    collision_report = r;
+    return r.proximity + r.ccd > 0;
+  }
+
+  // Implicit Euler re-solves with the particles a support or a collision moved held where they
+  // were put (the constrained solve), then the collisions project once more: the re-solve moves
+  // the free particles.
+  void implicit_constrained_solve(double h) {
+    bool resolved = false;
+    each_body([&](Body& b) {
+      const bool collided =
+          b.collides() && std::find(b.collided.begin(), b.collided.end(), 1) != b.collided.end();
+      if (b.contacts == 0 && !collided) return;
+      if (collided) {
+        for (std::size_t i = 0; i < b.touched.size(); ++i)
+          b.collided[i] = b.collided[i] || b.touched[i];
+      }
+      b.implicit->resolve_with_fixed(collided ? b.collided : b.touched, b.state, b.next, h,
+                                     settings.solver, solver_stats);
+      resolved = resolved || collided;
+    });
+    if (resolved) collide(h);
   }
 
   StepStatus diagnosis(const Body& b, const GuardVerdict& v, double h) const {
@@ -264,10 +325,18 @@ struct World::Impl {
     const std::int64_t next_step = step + 1;
     const double next_t = t_base + static_cast<double>(next_step - step_base) * h;
     bool refused = false;
+    each_body([&](Body& b) { integrate(b, h, next_step, next_t); });
+    if (collide(h)) {
+      each_body([](Body& b) {
+        if (b.collides() && std::find(b.collided.begin(), b.collided.end(), 1) != b.collided.end())
+          b.buffers.history_valid = false;
+      });
+    }
+    if (settings.integrator == Integrator::implicit_euler) implicit_constrained_solve(h);
     for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
       Body* b = bodies[slot].body.get();
       if (!b) continue;
-      const GuardVerdict v = advance(*b, h, next_step, next_t);
+      const GuardVerdict v = b->guard.check(*b->model, b->next);
       if (v.ok()) continue;
       BodyEvent e{id_of(slot), diagnosis(*b, v, h), settings.policy == BlowUpPolicy::reset_body};
       events.push_back(e);
@@ -360,6 +429,12 @@ BodyId World::add_body(const BodyDef& def) {
                                      impl_->settings.guard);
   body->owned = model;
   body->loads.aerodynamics = def.aerodynamics;
+  body->collision = def.collision;
+  if (body->collides()) {
+    body->edges = collide::SurfaceEdges::of(def.triangles);
+    body->collided.assign(static_cast<std::size_t>(def.size()), 0);
+    if (def.collision.self) check_self_thickness(*body);
+  }
   return impl_->insert(std::move(body));
 }
 

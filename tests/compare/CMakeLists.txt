@@ -6,8 +6,11 @@ add_executable(compare_tests
   classic_calibration_test.cpp
   reference_test.cpp
   compare_command_test.cpp
+  body_contact_test.cpp
 )
-target_include_directories(compare_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# body_contact_test.cpp builds its bodies with the engine tests' fixtures (world_fixtures.hpp).
+target_include_directories(compare_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                 ${PROJECT_SOURCE_DIR}/tests/engine)
 target_link_libraries(compare_tests PRIVATE ressort::compare ressort::scene GTest::gtest_main
                       ressort_warnings)
 target_compile_definitions(compare_tests PRIVATE

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "ressort/collision.hpp"
 #include "ressort/model.hpp"
 #include "ressort/state.hpp"
 #include "ressort/wind.hpp"
@@ -38,6 +39,9 @@ struct BodyDef {
   /// jelly's surface rides its cells with trilinear weights.
   Eigen::SparseMatrix<double, Eigen::RowMajor> embedding;
   Aerodynamics aerodynamics;  ///< how the surface feels World::set_wind (C_d, C_l)
+  /// Contact with other bodies and with itself through the surface (the triangles; the
+  /// particles alone when there are none). Off by default.
+  CollisionSettings collision;
 
   /// Number of particles.
   int size() const { return static_cast<int>(positions.cols()); }

@@ -1,0 +1,424 @@
+#include "collide/collision_solver.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "collide/geometry.hpp"
+
+namespace ressort::collide {
+
+SurfaceEdges SurfaceEdges::of(const std::vector<std::array<int, 3>>& triangles) {
+  SurfaceEdges e;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int a = t[static_cast<std::size_t>(k)], b = t[static_cast<std::size_t>((k + 1) % 3)];
+      e.edges.push_back({std::min(a, b), std::max(a, b)});
+    }
+  std::sort(e.edges.begin(), e.edges.end());
+  e.edges.erase(std::unique(e.edges.begin(), e.edges.end()), e.edges.end());
+  return e;
+}
+
+namespace {
+bool shares_vertex(const std::array<int, 3>& a, int na, const std::array<int, 3>& b, int nb) {
+  for (int i = 0; i < na; ++i)
+    for (int j = 0; j < nb; ++j)
+      if (a[static_cast<std::size_t>(i)] == b[static_cast<std::size_t>(j)]) return true;
+  return false;
+}
+Aabb merge(const Aabb& a, const Aabb& b) { return {a.lo.cwiseMin(b.lo), a.hi.cwiseMax(b.hi)}; }
+}  // namespace
+
+CollisionReport CollisionSolver::solve(std::span<const CollisionBody> bodies, double h) {
+  CollisionReport report;
+  for (const CollisionBody& b : bodies)
+    if (!b.start->x.allFinite() || !b.end->x.allFinite() || !b.end->v.allFinite()) return report;
+  gather(bodies, h);
+  if (triangles_.empty() && edges_.empty()) return report;
+
+  boxes(h);
+  report.proximity = sweep(Pass::proximity, h);
+  int met = 0;
+  for (int pass = 0; pass < kCcdPasses; ++pass) {
+    boxes(h);
+    ++report.ccd_passes;
+    met = sweep(Pass::ccd, h);
+    report.ccd += met;
+    if (met == 0) break;
+  }
+  // The fail-safe: zones of particles moving as one until no pair meets.
+  if (met > 0) {
+    for (std::size_t p = 0; p < zone_.size(); ++p) zone_[p] = static_cast<int>(p);
+    constexpr int kMaxRounds = 64;
+    for (int round = 0; round < kMaxRounds; ++round) {
+      boxes(h);
+      meeting_.clear();
+      if (sweep(Pass::detect, h) == 0) break;
+      ++report.zone_rounds;
+      merge_zones();
+    }
+    for (std::size_t p = 0; p < zone_.size(); ++p)
+      if (report.zone_rounds > 0 && zone_count_[static_cast<std::size_t>(find(static_cast<int>(p)))] > 1)
+        ++report.zone_particles;
+  }
+
+  // Back into the bodies: only the particles whose path a contact changed, so that the others
+  // keep the integrator's result bit for bit.
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const CollisionBody& body = bodies_[b];
+    for (int j = 0; j < body.model->size(); ++j) {
+      const Eigen::Index g = particle_offset_[b] + j;
+      if (u_.col(g) == u0_.col(g)) continue;
+      body.end->x.col(j) = body.start->x.col(j) + h * u_.col(g);
+      body.end->v.col(j) += u_.col(g) - u0_.col(g);
+      (*body.touched)[static_cast<std::size_t>(j)] = 1;
+    }
+  }
+  return report;
+}
+
+void CollisionSolver::gather(std::span<const CollisionBody> bodies, double h) {
+  bodies_.assign(bodies.begin(), bodies.end());
+  const std::size_t n = bodies_.size();
+  vertex_offset_.assign(n + 1, 0);
+  particle_offset_.assign(n + 1, 0);
+  for (std::size_t b = 0; b < n; ++b) {
+    vertex_offset_[b + 1] = vertex_offset_[b] + bodies_[b].surface->vertices;
+    particle_offset_[b + 1] = particle_offset_[b] + bodies_[b].model->size();
+  }
+  const int vertices = vertex_offset_[n], particles = particle_offset_[n];
+  x0_.resize(3, vertices);
+  u_.resize(3, particles);
+  v0_.resize(3, particles);
+  inv_mass_.resize(particles);
+  vertex_body_.resize(static_cast<std::size_t>(vertices));
+  particle_body_.resize(static_cast<std::size_t>(particles));
+  zone_.resize(static_cast<std::size_t>(particles));
+  triangles_.clear();
+  edges_.clear();
+  surfaces_.resize(n * n);
+  for (std::size_t b = 0; b < n; ++b) {
+    const CollisionBody& body = bodies_[b];
+    std::fill(body.touched->begin(), body.touched->end(), 0);
+    const int vo = vertex_offset_[b], po = particle_offset_[b];
+    for (int s = 0; s < body.surface->vertices; ++s) {
+      x0_.col(vo + s) = body.surface->at(body.start->x, s);
+      vertex_body_[static_cast<std::size_t>(vo + s)] = static_cast<int>(b);
+    }
+    for (int j = 0; j < body.model->size(); ++j) {
+      u_.col(po + j) = (body.end->x.col(j) - body.start->x.col(j)) / h;
+      v0_.col(po + j) = body.start->v.col(j);
+      inv_mass_[po + j] = body.model->is_pinned(j) ? 0.0 : 1.0 / body.model->mass[j];
+      particle_body_[static_cast<std::size_t>(po + j)] = static_cast<int>(b);
+    }
+    for (const auto& t : body.surface->triangles)
+      triangles_.push_back({{vo + t[0], vo + t[1], vo + t[2]}, static_cast<int>(b)});
+    for (const auto& e : body.edges->edges)
+      edges_.push_back({{vo + e[0], vo + e[1], -1}, static_cast<int>(b)});
+    for (std::size_t c = 0; c < n; ++c)
+      surfaces_[b * n + c] = combine(body.settings->surface, bodies_[c].settings->surface);
+  }
+  u0_ = u_;
+}
+
+Eigen::Vector3d CollisionSolver::vertex_velocity(int v, const Eigen::Matrix3Xd& u) const {
+  const int b = vertex_body_[static_cast<std::size_t>(v)];
+  const int po = particle_offset_[static_cast<std::size_t>(b)];
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  bodies_[static_cast<std::size_t>(b)].surface->for_each(
+      v - vertex_offset_[static_cast<std::size_t>(b)],
+      [&](int p, double w) { r += w * u.col(po + p); });
+  return r;
+}
+
+void CollisionSolver::boxes(double h) {
+  const Eigen::Index vertices = x0_.cols();
+  vertex_boxes_.resize(static_cast<std::size_t>(vertices));
+  for (Eigen::Index v = 0; v < vertices; ++v) {
+    const double pad =
+        bodies_[static_cast<std::size_t>(vertex_body_[static_cast<std::size_t>(v)])]
+            .settings->thickness;
+    const Eigen::Vector3d a = x0_.col(v), b = a + h * vertex_velocity(static_cast<int>(v), u_);
+    vertex_boxes_[static_cast<std::size_t>(v)] = {a.cwiseMin(b).array() - pad,
+                                                  a.cwiseMax(b).array() + pad};
+  }
+  auto of = [&](const Primitive& p, int corners) {
+    Aabb box = vertex_boxes_[static_cast<std::size_t>(p.v[0])];
+    for (int k = 1; k < corners; ++k)
+      box = merge(box, vertex_boxes_[static_cast<std::size_t>(p.v[static_cast<std::size_t>(k)])]);
+    return box;
+  };
+  triangle_boxes_.resize(triangles_.size());
+  edge_boxes_.resize(edges_.size());
+  double sum = 0.0, largest = 0.0;
+  for (std::size_t t = 0; t < triangles_.size(); ++t) {
+    triangle_boxes_[t] = of(triangles_[t], 3);
+    const double extent = (triangle_boxes_[t].hi - triangle_boxes_[t].lo).maxCoeff();
+    sum += extent;
+    largest = std::max(largest, extent);
+  }
+  for (std::size_t e = 0; e < edges_.size(); ++e) edge_boxes_[e] = of(edges_[e], 2);
+  // Cells the size of a typical element, but never so small that the largest spans more than
+  // eight per axis (a fast element would otherwise enter thousands of cells).
+  const double mean = triangles_.empty() ? 0.0 : sum / static_cast<double>(triangles_.size());
+  double cell = std::max(mean, largest / 8.0);
+  if (!(cell > 0.0)) {
+    for (const Aabb& b : edge_boxes_) cell = std::max(cell, (b.hi - b.lo).maxCoeff());
+    if (!(cell > 0.0)) cell = 1.0;
+  }
+  triangle_grid_.build(triangle_boxes_, cell);
+  edge_grid_.build(edge_boxes_, cell);
+}
+
+bool CollisionSolver::pair_allowed(int a, int b) const {
+  const CollisionSettings& sa = *bodies_[static_cast<std::size_t>(a)].settings;
+  if (a == b) return sa.self;
+  const CollisionSettings& sb = *bodies_[static_cast<std::size_t>(b)].settings;
+  return sa.with_bodies && sb.with_bodies && filters_pass(sa, sb);
+}
+
+double CollisionSolver::pair_thickness(int a, int b) const {
+  return 0.5 * (bodies_[static_cast<std::size_t>(a)].settings->thickness +
+                bodies_[static_cast<std::size_t>(b)].settings->thickness);
+}
+
+const Surface& CollisionSolver::pair_surface(int a, int b) const {
+  return surfaces_[static_cast<std::size_t>(a) * bodies_.size() + static_cast<std::size_t>(b)];
+}
+
+int CollisionSolver::sweep(Pass pass, double h) {
+  int found = 0;
+  for (std::size_t v = 0; v < vertex_boxes_.size(); ++v) {
+    const int bv = vertex_body_[v];
+    triangle_grid_.query(vertex_boxes_[v], triangle_boxes_, [&](std::uint32_t t) {
+      const Primitive& tri = triangles_[t];
+      if (!pair_allowed(bv, tri.body)) return;
+      if (bv == tri.body && shares_vertex({static_cast<int>(v), 0, 0}, 1, tri.v, 3)) return;
+      if (vertex_triangle(pass, static_cast<int>(v), static_cast<int>(t), h)) ++found;
+    });
+  }
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    const Primitive& a = edges_[e];
+    edge_grid_.query(edge_boxes_[e], edge_boxes_, [&](std::uint32_t f) {
+      if (f <= e) return;  // each pair once
+      const Primitive& b = edges_[f];
+      if (!pair_allowed(a.body, b.body)) return;
+      if (a.body == b.body && shares_vertex(a.v, 2, b.v, 2)) return;
+      if (edge_edge(pass, static_cast<int>(e), static_cast<int>(f), h)) ++found;
+    });
+  }
+  return found;
+}
+
+CollisionSolver::Stencil CollisionSolver::stencil(const std::array<int, 4>& points,
+                                                  const std::array<double, 4>& beta) const {
+  Stencil s;
+  for (std::size_t k = 0; k < 4; ++k) {
+    const int b = vertex_body_[static_cast<std::size_t>(points[k])];
+    const int po = particle_offset_[static_cast<std::size_t>(b)];
+    bodies_[static_cast<std::size_t>(b)].surface->for_each(
+        points[k] - vertex_offset_[static_cast<std::size_t>(b)],
+        [&](int p, double w) { s.add(po + p, beta[k] * w); });
+  }
+  return s;
+}
+
+Eigen::Vector3d CollisionSolver::relative(const Stencil& s, const Eigen::Matrix3Xd& velocity) const {
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  for (int k = 0; k < s.size; ++k)
+    r += s.alpha[static_cast<std::size_t>(k)] * velocity.col(s.particle[static_cast<std::size_t>(k)]);
+  return r;
+}
+
+bool CollisionSolver::respond(const Stencil& s, const Eigen::Vector3d& n, double vn_target,
+                              double vn0, const Surface& surface) {
+  const Eigen::Vector3d v = relative(s, u_);
+  const double vn = v.dot(n);
+  // Restitution from the approach speed at the start of the step, as on the supports.
+  const double target = vn0 < 0.0 ? std::max(vn_target, -surface.restitution * vn0) : vn_target;
+  const double dn = target - vn;  // Δv_n > 0
+  if (!(dn > 0.0)) return false;
+  double K = 0.0;
+  for (int k = 0; k < s.size; ++k) {
+    const double a = s.alpha[static_cast<std::size_t>(k)];
+    K += a * a * inv_mass_[s.particle[static_cast<std::size_t>(k)]];
+  }
+  if (!(K > 0.0)) return false;  // every particle of the contact is pinned
+  // Coulomb friction from the normal impulse (the supports' rule).
+  const Eigen::Vector3d vt = v - vn * n;
+  const double speed_t = vt.norm();
+  Eigen::Vector3d dv = dn * n;
+  if (speed_t <= surface.static_friction * dn) {
+    dv -= vt;
+  } else {
+    dv -= (surface.dynamic_friction * dn / speed_t) * vt;
+  }
+  const Eigen::Vector3d P = dv / K;  // impulse per unit mass-weight
+  for (int k = 0; k < s.size; ++k) {
+    const int p = s.particle[static_cast<std::size_t>(k)];
+    u_.col(p) += (s.alpha[static_cast<std::size_t>(k)] * inv_mass_[p]) * P;
+  }
+  return true;
+}
+
+// The normal speed that ends a proximity pair where it should: a pair arriving from beyond the
+// thickness stops at it; a pair closer than the thickness recovers ζ of the gap per step (not all
+// at once, which would throw it apart).
+double CollisionSolver::proximity_target(double distance, double thickness, double h) {
+  return distance >= thickness ? (thickness - distance) / h
+                               : kProximityFraction * (thickness - distance) / h;
+}
+
+bool CollisionSolver::vertex_triangle(Pass pass, int v, int t, double h) {
+  const Primitive& tri = triangles_[static_cast<std::size_t>(t)];
+  const int bv = vertex_body_[static_cast<std::size_t>(v)];
+  const double thickness = pair_thickness(bv, tri.body);
+  const Surface& surface = pair_surface(bv, tri.body);
+  const std::array<int, 4> points{v, tri.v[0], tri.v[1], tri.v[2]};
+  std::array<Eigen::Vector3d, 4> x, d;
+  for (std::size_t k = 0; k < 4; ++k) x[k] = x0_.col(points[k]);
+
+  if (pass == Pass::proximity) {
+    const PointTriangle pt = point_triangle(x[0], x[1], x[2], x[3]);
+    if (pt.distance >= 2.0 * thickness) return false;  // farther: continuous detection's
+    const Stencil s = stencil(points, {1.0, -pt.weights[0], -pt.weights[1], -pt.weights[2]});
+    const double vn = relative(s, u_).dot(pt.normal);
+    if (pt.distance + h * vn >= thickness) return false;  // ends the step far enough apart
+    return respond(s, pt.normal, proximity_target(pt.distance, thickness, h),
+                   relative(s, v0_).dot(pt.normal), surface);
+  }
+
+  for (std::size_t k = 0; k < 4; ++k) d[k] = h * vertex_velocity(points[k], u_);
+  std::array<double, 3> times{};
+  const int roots = coplanarity_times(x, d, times);
+  for (int r = 0; r < roots; ++r) {
+    const double tau = times[static_cast<std::size_t>(r)];
+    std::array<Eigen::Vector3d, 4> y;
+    for (std::size_t k = 0; k < 4; ++k) y[k] = x[k] + tau * d[k];
+    const PointTriangle pt = point_triangle(y[0], y[1], y[2], y[3]);
+    if (pt.distance > kCcdTolerance * thickness) continue;
+    Eigen::Vector3d n = (y[2] - y[1]).cross(y[3] - y[1]);
+    n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : pt.normal;
+    const Stencil s = stencil(points, {1.0, -pt.weights[0], -pt.weights[1], -pt.weights[2]});
+    // Oriented from the triangle towards the side the point started on.
+    double start_gap = (x[0] - (pt.weights[0] * x[1] + pt.weights[1] * x[2] + pt.weights[2] * x[3])).dot(n);
+    if (start_gap < 0.0 || (start_gap == 0.0 && relative(s, u_).dot(n) > 0.0)) {
+      n = -n;
+      start_gap = -start_gap;
+    }
+    if (pass == Pass::detect) {
+      if (one_zone(s)) return false;  // a zone translates: its own pairs cannot meet
+      meeting_.push_back(s);
+      return true;
+    }
+    const double target = (kCcdSeparation * thickness - start_gap) / h;
+    respond(s, n, target, relative(s, v0_).dot(n), surface);
+    return true;
+  }
+  return false;
+}
+
+bool CollisionSolver::edge_edge(Pass pass, int e, int f, double h) {
+  const Primitive& a = edges_[static_cast<std::size_t>(e)];
+  const Primitive& b = edges_[static_cast<std::size_t>(f)];
+  const double thickness = pair_thickness(a.body, b.body);
+  const Surface& surface = pair_surface(a.body, b.body);
+  const std::array<int, 4> points{a.v[0], a.v[1], b.v[0], b.v[1]};
+  std::array<Eigen::Vector3d, 4> x, d;
+  for (std::size_t k = 0; k < 4; ++k) x[k] = x0_.col(points[k]);
+  auto beta = [](const EdgeEdge& ee) -> std::array<double, 4> {
+    return {1.0 - ee.s, ee.s, -(1.0 - ee.t), -ee.t};
+  };
+
+  if (pass == Pass::proximity) {
+    const EdgeEdge ee = collide::edge_edge(x[0], x[1], x[2], x[3]);
+    if (ee.distance >= 2.0 * thickness) return false;
+    const Stencil s = stencil(points, beta(ee));
+    const double vn = relative(s, u_).dot(ee.normal);
+    if (ee.distance + h * vn >= thickness) return false;
+    return respond(s, ee.normal, proximity_target(ee.distance, thickness, h),
+                   relative(s, v0_).dot(ee.normal), surface);
+  }
+
+  for (std::size_t k = 0; k < 4; ++k) d[k] = h * vertex_velocity(points[k], u_);
+  std::array<double, 3> times{};
+  const int roots = coplanarity_times(x, d, times);
+  for (int r = 0; r < roots; ++r) {
+    const double tau = times[static_cast<std::size_t>(r)];
+    std::array<Eigen::Vector3d, 4> y;
+    for (std::size_t k = 0; k < 4; ++k) y[k] = x[k] + tau * d[k];
+    const EdgeEdge ee = collide::edge_edge(y[0], y[1], y[2], y[3]);
+    if (ee.distance > kCcdTolerance * thickness) continue;
+    Eigen::Vector3d n = (y[1] - y[0]).cross(y[3] - y[2]);
+    n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : ee.normal;
+    const Stencil s = stencil(points, beta(ee));
+    double start_gap = ((x[0] + ee.s * (x[1] - x[0])) - (x[2] + ee.t * (x[3] - x[2]))).dot(n);
+    if (start_gap < 0.0 || (start_gap == 0.0 && relative(s, u_).dot(n) > 0.0)) {
+      n = -n;
+      start_gap = -start_gap;
+    }
+    if (pass == Pass::detect) {
+      if (one_zone(s)) return false;  // a zone translates: its own pairs cannot meet
+      meeting_.push_back(s);
+      return true;
+    }
+    const double target = (kCcdSeparation * thickness - start_gap) / h;
+    respond(s, n, target, relative(s, v0_).dot(n), surface);
+    return true;
+  }
+  return false;
+}
+
+int CollisionSolver::find(int p) {
+  while (zone_[static_cast<std::size_t>(p)] != p) {
+    int& parent = zone_[static_cast<std::size_t>(p)];
+    parent = zone_[static_cast<std::size_t>(parent)];  // path halving
+    p = parent;
+  }
+  return p;
+}
+
+void CollisionSolver::merge_zones() {
+  for (const Stencil& s : meeting_) {
+    const int first = find(s.particle[0]);
+    for (int k = 1; k < s.size; ++k) {
+      const int other = find(s.particle[static_cast<std::size_t>(k)]);
+      if (other != first) zone_[static_cast<std::size_t>(other)] = first;
+    }
+  }
+  // Each zone moves with its mass-weighted mean path velocity (a zone holding a pinned particle
+  // moves with the pin: its mass is infinite). Singletons are left as they are.
+  const Eigen::Index n = u_.cols();
+  zone_momentum_.setZero(3, n);
+  zone_mass_.setZero(n);
+  zone_pin_.assign(static_cast<std::size_t>(n), -1);
+  zone_count_.assign(static_cast<std::size_t>(n), 0);
+  for (Eigen::Index p = 0; p < n; ++p) {
+    const int r = find(static_cast<int>(p));
+    ++zone_count_[static_cast<std::size_t>(r)];
+    if (inv_mass_[p] == 0.0) {
+      if (zone_pin_[static_cast<std::size_t>(r)] < 0)
+        zone_pin_[static_cast<std::size_t>(r)] = static_cast<int>(p);
+      continue;
+    }
+    zone_momentum_.col(r) += u_.col(p) / inv_mass_[p];
+    zone_mass_[r] += 1.0 / inv_mass_[p];
+  }
+  for (Eigen::Index p = 0; p < n; ++p) {
+    const int r = find(static_cast<int>(p));
+    if (zone_count_[static_cast<std::size_t>(r)] < 2 || inv_mass_[p] == 0.0) continue;
+    const int pinned = zone_pin_[static_cast<std::size_t>(r)];
+    u_.col(p) = pinned >= 0 ? Eigen::Vector3d(u_.col(pinned))
+                            : Eigen::Vector3d(zone_momentum_.col(r) / zone_mass_[r]);
+  }
+}
+
+bool CollisionSolver::one_zone(const Stencil& s) {
+  const int first = find(s.particle[0]);
+  for (int k = 1; k < s.size; ++k)
+    if (find(s.particle[static_cast<std::size_t>(k)]) != first) return false;
+  return true;
+}
+
+}  // namespace ressort::collide

@@ -1,0 +1,137 @@
+#pragma once
+// Contact between the surfaces of bodies and of a body with itself, as a projection of the step
+// every integrator predicted, after the supports (engine/README.md, "Collisions between bodies").
+// Bridson, Fedkiw & Anderson 2002 ("Robust treatment of collisions, contact and friction for
+// cloth animation") with Provot's rigid impact zones (1997; Harmon et al. 2008) as the fail-safe:
+//
+//  1. proximity: every vertex–triangle and edge–edge pair within twice the pair's thickness at the
+//     start of the step and predicted to end closer than the thickness gets a normal impulse that
+//     stops it at the thickness (or, already closer, brings it a fraction ζ of the way back), and
+//     Coulomb friction from that impulse (the supports' rule: stick while |v_t| ≤ μs Δv_n, else
+//     lose μd Δv_n of tangential speed) — a resting pair is in contact at every step;
+//  2. continuous detection: the path of the step, x(t) + τ h u (τ in [0, 1]), is tested for
+//     every pair (the coplanarity cubic, then the distance at its roots); a pair that meets gets
+//     the impulse that ends it a tenth of the thickness apart; repeated up to kCcdPasses times;
+//  3. impact zones: pairs still meeting merge their particles into zones that move as one,
+//     with the zone's mass-weighted mean velocity — a translation, so nothing inside a zone can
+//     cross, and linear momentum is kept — until no pair meets. What it guarantees: a start free
+//     of crossings ends the step free of crossings.
+//
+// Every impulse P acts on the particles that carry the contact's points: a contact point is
+// Σ_j α_j x_j (the triangle's barycentric weights through the surface embedding; α sums to +1 on
+// one side and −1 on the other), Δv_j = α_j P / m_j, so Σ_j m_j Δv_j = P Σ_j α_j = 0: momentum is
+// conserved; the relative velocity changes by K P with K = Σ_j α_j² / m_j.
+
+#include <Eigen/Core>
+#include <array>
+#include <span>
+#include <vector>
+
+#include "collide/box_grid.hpp"
+#include "ressort/collision.hpp"
+#include "ressort/model.hpp"
+#include "ressort/state.hpp"
+#include "surface_map.hpp"
+
+namespace ressort::collide {
+
+/// The unique edges of a surface's triangles, built once per body.
+struct SurfaceEdges {
+  std::vector<std::array<int, 2>> edges;
+  static SurfaceEdges of(const std::vector<std::array<int, 3>>& triangles);
+};
+
+/// One body as the solver sees it for a step.
+struct CollisionBody {
+  const Model* model;
+  const SurfaceMap* surface;
+  const SurfaceEdges* edges;
+  const CollisionSettings* settings;
+  const State* start;          // the accepted state at t
+  State* end;                  // the predicted state at t + h, corrected in place
+  std::vector<char>* touched;  // set for each particle a collision moved
+};
+
+/// What one solve did.
+struct CollisionReport {
+  int proximity = 0;       ///< proximity impulses
+  int ccd = 0;             ///< continuous-detection impulses
+  int ccd_passes = 0;      ///< passes of continuous detection made
+  int zone_rounds = 0;     ///< impact-zone rounds (0: none needed)
+  int zone_particles = 0;  ///< particles moved as impact zones
+};
+
+class CollisionSolver {
+ public:
+  /// Corrects the bodies' predicted states over the step h. Bodies whose start or predicted
+  /// state is not finite are left to the guard.
+  CollisionReport solve(std::span<const CollisionBody> bodies, double h);
+
+  static constexpr double kProximityFraction = 0.1;  // ζ, of the gap to the thickness per step
+  static constexpr double kCcdSeparation = 0.1;      // of the thickness, after a CCD impulse
+  static constexpr double kCcdTolerance = 0.01;      // of the thickness: "they meet"
+  static constexpr int kCcdPasses = 8;
+
+ private:
+  struct Primitive {
+    std::array<int, 3> v;  // global surface vertices (edges use two)
+    int body;
+  };
+  // A contact's particles and coefficients α_j (at most 4 points × their embedding weights).
+  struct Stencil {
+    std::array<int, 32> particle;
+    std::array<double, 32> alpha;
+    int size = 0;
+    void add(int p, double a) {
+      for (int k = 0; k < size; ++k)
+        if (particle[static_cast<std::size_t>(k)] == p) {
+          alpha[static_cast<std::size_t>(k)] += a;
+          return;
+        }
+      if (size < 32) {
+        particle[static_cast<std::size_t>(size)] = p;
+        alpha[static_cast<std::size_t>(size++)] = a;
+      }
+    }
+  };
+  enum class Pass { proximity, ccd, detect };
+
+  void gather(std::span<const CollisionBody> bodies, double h);
+  void boxes(double h);
+  int sweep(Pass pass, double h);  // pairs found (and, but for detect, answered)
+  bool vertex_triangle(Pass pass, int v, int t, double h);
+  bool edge_edge(Pass pass, int e, int f, double h);
+  Stencil stencil(const std::array<int, 4>& points, const std::array<double, 4>& beta) const;
+  Eigen::Vector3d relative(const Stencil& s, const Eigen::Matrix3Xd& velocity) const;
+  // Applies the contact response for normal n with normal speed target vn_target.
+  bool respond(const Stencil& s, const Eigen::Vector3d& n, double vn_target, double vn0,
+               const Surface& surface);
+  static double proximity_target(double distance, double thickness, double h);
+  bool pair_allowed(int body_a, int body_b) const;
+  double pair_thickness(int body_a, int body_b) const;
+  const Surface& pair_surface(int body_a, int body_b) const;
+  Eigen::Vector3d vertex_velocity(int v, const Eigen::Matrix3Xd& u) const;
+  void merge_zones();
+  int find(int p);
+  bool one_zone(const Stencil& s);
+
+  std::vector<CollisionBody> bodies_;
+  std::vector<int> vertex_offset_, particle_offset_;
+  std::vector<int> vertex_body_, particle_body_;
+  std::vector<Primitive> triangles_, edges_;
+  Eigen::Matrix3Xd x0_;   // surface vertices at t
+  Eigen::Matrix3Xd u_;    // particle path velocities, (x(t+h) − x(t)) / h, as corrected
+  Eigen::Matrix3Xd u0_;   // as predicted
+  Eigen::Matrix3Xd v0_;   // particle velocities at t (restitution)
+  Eigen::VectorXd inv_mass_;
+  std::vector<Aabb> vertex_boxes_, triangle_boxes_, edge_boxes_;
+  BoxGrid triangle_grid_, edge_grid_;
+  std::vector<Surface> surfaces_;  // pair surfaces, bodies × bodies
+  std::vector<int> zone_;           // union-find parents over particles
+  Eigen::Matrix3Xd zone_momentum_;  // per zone root: Σ m u, Σ m, a pinned member, members
+  Eigen::VectorXd zone_mass_;
+  std::vector<int> zone_pin_, zone_count_;
+  std::vector<Stencil> meeting_;    // pairs found meeting by the last detect pass
+};
+
+}  // namespace ressort::collide

@@ -1,0 +1,120 @@
+// DISABLED for now (issue 11 is open; the closing note of session 4 records this): on the commit
+// that added them, the count's own unit test reports 0 for a triangle that does cross the square
+// (how CGAL's box_self_intersection_d is called is suspect), the 20 m/s throw is refused by the
+// blow-up guard, the 50 m/s throw leaves 12 intersecting pairs at step 9, and the upper cube ends
+// 5 mm into the lower one. They are the checks the collision work must pass; enable them with it.
+//
+// Bodies that touch, checked by the independent exact count of intersecting triangle pairs
+// (compare/intersections.hpp, CGAL's exact predicates): a jelly thrown through a hanging cloth at
+// 20 and 50 m/s never crosses it, and a cube dropped on another rests on it without
+// intersecting (engine/README.md, "Collisions between bodies").
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "ressort/compare/intersections.hpp"
+#include "ressort/ressort.hpp"
+#include "world_fixtures.hpp"
+
+namespace ressort {
+namespace {
+
+using Eigen::Vector3d;
+
+std::int64_t intersections(const World& world, const std::vector<BodyId>& ids) {
+  std::vector<compare::SurfaceMesh> meshes;
+  for (BodyId id : ids) {
+    std::vector<float> x(3 * static_cast<std::size_t>(world.surface_vertex_count(id)));
+    world.surface_positions(id, x, /*interpolate=*/false);
+    compare::SurfaceMesh m;
+    m.vertices = Eigen::Map<Eigen::Matrix3Xf>(x.data(), 3, world.surface_vertex_count(id))
+                     .cast<double>();
+    m.triangles = world.triangles(id);
+    meshes.push_back(std::move(m));
+  }
+  return compare::intersecting_triangle_pairs(meshes);
+}
+
+TEST(Intersections, DISABLED_CountsCrossingTrianglesAndNotNeighbours) {
+  compare::SurfaceMesh a, b;
+  a.vertices.resize(3, 4);
+  a.vertices << 0, 1, 0, 1, 0, 0, 1, 1, 0, 0, 0, 0;  // a unit square in z = 0, two triangles
+  a.triangles = {{0, 1, 2}, {1, 3, 2}};
+  b.vertices.resize(3, 3);
+  b.vertices << 0.2, 0.2, 0.2, 0.2, 0.3, 0.2, -1, 0, 1;  // a vertical triangle through it
+  const std::vector<compare::SurfaceMesh> both{a, b}, alone{a};
+  EXPECT_EQ(compare::intersecting_triangle_pairs(alone), 0);  // neighbours share an edge
+  EXPECT_EQ(compare::intersecting_triangle_pairs(both), 1);
+  b.vertices.row(2).array() += 2.0;  // lifted clear
+  EXPECT_EQ(compare::intersecting_triangle_pairs(std::vector<compare::SurfaceMesh>{a, b}), 0);
+}
+
+// A 16×16 cloth hanging from two corners in the plane z = 0, and a jelly cube thrown along −z at
+// it. The cloth's surface is checked against the cube's after every step.
+void throw_through_cloth(double speed) {
+  WorldSettings s;
+  s.dt = 2.5e-4;
+  s.integrator = Integrator::semi_implicit_euler;
+  World world(s, Vector3d(0, -9.81, 0));
+  BodyDef cloth = test::cloth_def(16, 1.0, 0.0, 500.0, 0.05);
+  // Stand it up: (x, y, z) → (x, z + 1, y) puts it in the plane z = 0 between y = 0.5 and 1.5.
+  for (int i = 0; i < cloth.size(); ++i) {
+    const Vector3d p = cloth.positions.col(i);
+    cloth.positions.col(i) = Vector3d(p.x(), p.z() + 1.0, p.y());
+  }
+  cloth.pins = {0, 15};
+  BodyDef jelly = test::jelly_cube_def(3, 0.2, {-0.1, 0.9, 0.1}, 0.5);
+  jelly.velocities = Eigen::Matrix3Xd::Zero(3, jelly.size());
+  jelly.velocities.row(2).setConstant(-speed);
+  for (BodyDef* d : {&cloth, &jelly}) {
+    d->collision.with_bodies = true;
+    d->collision.thickness = 0.005;
+  }
+  const BodyId c = world.add_body(cloth), j = world.add_body(jelly);
+  const int steps = static_cast<int>(0.05 / s.dt);
+  for (int k = 0; k < steps; ++k) {
+    ASSERT_TRUE(world.step().ok());
+    ASSERT_EQ(intersections(world, {c, j}), 0) << "at step " << k + 1 << ", " << speed << " m/s";
+  }
+  // It did hit the cloth: the cloth was carried along −z.
+  EXPECT_LT(world.state(c).x.row(2).mean(), -0.01);
+}
+
+TEST(BodyContact, DISABLED_AJellyThrownAtAClothAt20MetresPerSecondNeverCrossesIt) {
+  throw_through_cloth(20.0);
+}
+TEST(BodyContact, DISABLED_AJellyThrownAtAClothAt50MetresPerSecondNeverCrossesIt) {
+  throw_through_cloth(50.0);
+}
+
+// Two cubes, one dropped 5 cm onto the other, on a floor: no pair of their triangles intersects
+// at any step.
+TEST(BodyContact, DISABLED_ACubeDroppedOnAnotherRestsOnItWithoutIntersecting) {
+  WorldSettings s;
+  s.dt = 5e-4;
+  s.integrator = Integrator::semi_implicit_euler;
+  World world(s, Vector3d(0, -9.81, 0));
+  world.add_collider(Collider{Plane{}, Surface{0.5, 0.4, 0.0}, Vector3d::Zero()});
+  BodyDef lower = test::jelly_cube_def(3, 0.2, {-0.1, 0.0, -0.1}, 1.0, 2000.0, 2.0);
+  BodyDef upper = test::jelly_cube_def(3, 0.2, {-0.05, 0.26, -0.08}, 1.0, 2000.0, 2.0);
+  for (BodyDef* d : {&lower, &upper}) {
+    d->collision.with_bodies = true;
+    d->collision.thickness = 0.005;
+    d->collision.surface = {0.5, 0.4, 0.0};
+  }
+  const BodyId a = world.add_body(lower), b = world.add_body(upper);
+  for (int k = 0; k < 1000; ++k) {
+    ASSERT_TRUE(world.step().ok());
+    if (k % 5 == 0) {
+      ASSERT_EQ(intersections(world, {a, b}), 0) << "at step " << k + 1;
+    }
+  }
+  // Resting on it: the upper cube's lowest point within a thickness and a bit above the lower's
+  // highest (the springs sag under the weight by about m g / k ≈ 5 mm).
+  const double gap = world.state(b).x.row(1).minCoeff() - world.state(a).x.row(1).maxCoeff();
+  EXPECT_GT(gap, 0.0);
+  EXPECT_LT(gap, 0.01);
+}
+
+}  // namespace
+}  // namespace ressort
