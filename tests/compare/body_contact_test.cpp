@@ -27,8 +27,8 @@ std::int64_t intersections(const World& world, const std::vector<BodyId>& ids) {
     std::vector<float> x(3 * static_cast<std::size_t>(world.surface_vertex_count(id)));
     world.surface_positions(id, x, /*interpolate=*/false);
     compare::SurfaceMesh m;
-    m.vertices = Eigen::Map<Eigen::Matrix3Xf>(x.data(), 3, world.surface_vertex_count(id))
-                     .cast<double>();
+    m.vertices =
+        Eigen::Map<Eigen::Matrix3Xf>(x.data(), 3, world.surface_vertex_count(id)).cast<double>();
     m.triangles = world.triangles(id);
     meshes.push_back(std::move(m));
   }

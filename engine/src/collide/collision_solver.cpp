@@ -59,7 +59,8 @@ CollisionReport CollisionSolver::solve(std::span<const CollisionBody> bodies, do
       merge_zones();
     }
     for (std::size_t p = 0; p < zone_.size(); ++p)
-      if (report.zone_rounds > 0 && zone_count_[static_cast<std::size_t>(find(static_cast<int>(p)))] > 1)
+      if (report.zone_rounds > 0 &&
+          zone_count_[static_cast<std::size_t>(find(static_cast<int>(p)))] > 1)
         ++report.zone_particles;
   }
 
@@ -136,9 +137,8 @@ void CollisionSolver::boxes(double h) {
   const Eigen::Index vertices = x0_.cols();
   vertex_boxes_.resize(static_cast<std::size_t>(vertices));
   for (Eigen::Index v = 0; v < vertices; ++v) {
-    const double pad =
-        bodies_[static_cast<std::size_t>(vertex_body_[static_cast<std::size_t>(v)])]
-            .settings->thickness;
+    const double pad = bodies_[static_cast<std::size_t>(vertex_body_[static_cast<std::size_t>(v)])]
+                           .settings->thickness;
     const Eigen::Vector3d a = x0_.col(v), b = a + h * vertex_velocity(static_cast<int>(v), u_);
     vertex_boxes_[static_cast<std::size_t>(v)] = {a.cwiseMin(b).array() - pad,
                                                   a.cwiseMax(b).array() + pad};
@@ -224,10 +224,12 @@ CollisionSolver::Stencil CollisionSolver::stencil(const std::array<int, 4>& poin
   return s;
 }
 
-Eigen::Vector3d CollisionSolver::relative(const Stencil& s, const Eigen::Matrix3Xd& velocity) const {
+Eigen::Vector3d CollisionSolver::relative(const Stencil& s,
+                                          const Eigen::Matrix3Xd& velocity) const {
   Eigen::Vector3d r = Eigen::Vector3d::Zero();
   for (int k = 0; k < s.size; ++k)
-    r += s.alpha[static_cast<std::size_t>(k)] * velocity.col(s.particle[static_cast<std::size_t>(k)]);
+    r += s.alpha[static_cast<std::size_t>(k)] *
+         velocity.col(s.particle[static_cast<std::size_t>(k)]);
   return r;
 }
 
@@ -302,7 +304,8 @@ bool CollisionSolver::vertex_triangle(Pass pass, int v, int t, double h) {
     n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : pt.normal;
     const Stencil s = stencil(points, {1.0, -pt.weights[0], -pt.weights[1], -pt.weights[2]});
     // Oriented from the triangle towards the side the point started on.
-    double start_gap = (x[0] - (pt.weights[0] * x[1] + pt.weights[1] * x[2] + pt.weights[2] * x[3])).dot(n);
+    double start_gap =
+        (x[0] - (pt.weights[0] * x[1] + pt.weights[1] * x[2] + pt.weights[2] * x[3])).dot(n);
     if (start_gap < 0.0 || (start_gap == 0.0 && relative(s, u_).dot(n) > 0.0)) {
       n = -n;
       start_gap = -start_gap;

@@ -119,19 +119,19 @@ class CollisionSolver {
   std::vector<int> vertex_offset_, particle_offset_;
   std::vector<int> vertex_body_, particle_body_;
   std::vector<Primitive> triangles_, edges_;
-  Eigen::Matrix3Xd x0_;   // surface vertices at t
-  Eigen::Matrix3Xd u_;    // particle path velocities, (x(t+h) − x(t)) / h, as corrected
-  Eigen::Matrix3Xd u0_;   // as predicted
-  Eigen::Matrix3Xd v0_;   // particle velocities at t (restitution)
+  Eigen::Matrix3Xd x0_;  // surface vertices at t
+  Eigen::Matrix3Xd u_;   // particle path velocities, (x(t+h) − x(t)) / h, as corrected
+  Eigen::Matrix3Xd u0_;  // as predicted
+  Eigen::Matrix3Xd v0_;  // particle velocities at t (restitution)
   Eigen::VectorXd inv_mass_;
   std::vector<Aabb> vertex_boxes_, triangle_boxes_, edge_boxes_;
   BoxGrid triangle_grid_, edge_grid_;
-  std::vector<Surface> surfaces_;  // pair surfaces, bodies × bodies
+  std::vector<Surface> surfaces_;   // pair surfaces, bodies × bodies
   std::vector<int> zone_;           // union-find parents over particles
   Eigen::Matrix3Xd zone_momentum_;  // per zone root: Σ m u, Σ m, a pinned member, members
   Eigen::VectorXd zone_mass_;
   std::vector<int> zone_pin_, zone_count_;
-  std::vector<Stencil> meeting_;    // pairs found meeting by the last detect pass
+  std::vector<Stencil> meeting_;  // pairs found meeting by the last detect pass
 };
 
 }  // namespace ressort::collide

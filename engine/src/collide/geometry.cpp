@@ -14,7 +14,8 @@ Eigen::Vector3d orthogonal(const Eigen::Vector3d& v) {
   return v.cross(axis).normalized();
 }
 // Unit direction of d, or `fallback` when d is too short to have one.
-Eigen::Vector3d direction(const Eigen::Vector3d& d, double length, const Eigen::Vector3d& fallback) {
+Eigen::Vector3d direction(const Eigen::Vector3d& d, double length,
+                          const Eigen::Vector3d& fallback) {
   return length > 0.0 ? Eigen::Vector3d(d / length) : fallback;
 }
 }  // namespace
@@ -101,8 +102,8 @@ EdgeEdge edge_edge(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const E
   return EdgeEdge{len, s, t, direction(diff, len, fallback)};
 }
 
-int coplanarity_times(const std::array<Eigen::Vector3d, 4>& x, const std::array<Eigen::Vector3d, 4>& d,
-                      std::array<double, 3>& out) {
+int coplanarity_times(const std::array<Eigen::Vector3d, 4>& x,
+                      const std::array<Eigen::Vector3d, 4>& d, std::array<double, 3>& out) {
   // f(τ) = (a + τ da) · ((b + τ db) × (c + τ dc)), expanded in powers of τ.
   const Eigen::Vector3d a = x[1] - x[0], b = x[2] - x[0], c = x[3] - x[0];
   const Eigen::Vector3d da = d[1] - d[0], db = d[2] - d[0], dc = d[3] - d[0];

@@ -38,7 +38,7 @@ EdgeEdge edge_edge(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, const E
 /// Every root where the determinant changes sign is found (the interval is split where the
 /// cubic's derivative vanishes, and each monotone piece with a sign change is bisected to 1e-12);
 /// τ = 0 is a root when the points start coplanar. Returns how many of `out` are set (≤ 3).
-int coplanarity_times(const std::array<Eigen::Vector3d, 4>& x, const std::array<Eigen::Vector3d, 4>& d,
-                      std::array<double, 3>& out);
+int coplanarity_times(const std::array<Eigen::Vector3d, 4>& x,
+                      const std::array<Eigen::Vector3d, 4>& d, std::array<double, 3>& out);
 
 }  // namespace ressort::collide
