@@ -93,6 +93,7 @@ struct World::Impl {
   collide::CollisionSolver collision_solver;
   std::vector<collide::CollisionBody> participants;
   collide::CollisionReport collision_report;
+  std::vector<GuardVerdict> verdicts;  // of the last step, by body slot
 
   // --- handles ---
   Body& body(BodyId id) const {
@@ -318,6 +319,32 @@ struct World::Impl {
     });
   }
 
+  // The guard's verdict on every body's step, into verdicts[slot]. Bodies that collide with each
+  // other exchange energy (a cloth hit by a jelly gains what the jelly loses), so their energy
+  // check is on their sum: refused when Σ E − Σ E_ref > (f − 1) Σ E_scale. That sum passes
+  // whenever each body passes, and fails only if some body fails alone, which keeps its verdict.
+  void judge_bodies() {
+    verdicts.assign(bodies.size(), GuardVerdict{});
+    double energy = 0.0, reference = 0.0, scale = 0.0;
+    for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
+      Body* b = bodies[slot].body.get();
+      if (!b) continue;
+      verdicts[slot] = b->guard.check(*b->model, b->next);
+      if (!b->collision.with_bodies) continue;
+      energy += verdicts[slot].energy;
+      reference += b->guard.reference_energy();
+      scale += b->guard.energy_scale();
+    }
+    const double factor = settings.guard.energy_factor;
+    if (factor > 0.0 && energy - reference <= (factor - 1.0) * scale) {
+      for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
+        Body* b = bodies[slot].body.get();
+        if (b && b->collision.with_bodies && verdicts[slot].outcome == StepOutcome::energy_growth)
+          verdicts[slot].outcome = StepOutcome::ok;
+      }
+    }
+  }
+
   // One internal step of every body. Returns false if the world refused it.
   bool step_once() {
     if (!status.ok()) return false;
@@ -333,10 +360,11 @@ struct World::Impl {
       });
     }
     if (settings.integrator == Integrator::implicit_euler) implicit_constrained_solve(h);
+    judge_bodies();
     for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
       Body* b = bodies[slot].body.get();
       if (!b) continue;
-      const GuardVerdict v = b->guard.check(*b->model, b->next);
+      const GuardVerdict& v = verdicts[slot];
       if (v.ok()) continue;
       BodyEvent e{id_of(slot), diagnosis(*b, v, h), settings.policy == BlowUpPolicy::reset_body};
       events.push_back(e);

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "collide/geometry.hpp"
 
@@ -272,91 +273,90 @@ double CollisionSolver::proximity_target(double distance, double thickness, doub
                                : kProximityFraction * (thickness - distance) / h;
 }
 
+// Where a pair of primitives is closest at positions y: the distance, the contact's weights β on
+// its four points (Σ β = 0) and the unit normal from the second primitive to the first.
+struct CollisionSolver::Closest {
+  double distance;
+  std::array<double, 4> beta;
+  Eigen::Vector3d normal;
+};
+
+namespace {
+// Vertex y[0] against triangle y[1..3].
+auto vertex_triangle_closest(const std::array<Eigen::Vector3d, 4>& y) {
+  const PointTriangle pt = point_triangle(y[0], y[1], y[2], y[3]);
+  return std::tuple{pt.distance,
+                    std::array<double, 4>{1.0, -pt.weights[0], -pt.weights[1], -pt.weights[2]},
+                    pt.normal};
+}
+// Edge y[0]y[1] against edge y[2]y[3].
+auto edge_edge_closest(const std::array<Eigen::Vector3d, 4>& y) {
+  const EdgeEdge ee = edge_edge(y[0], y[1], y[2], y[3]);
+  return std::tuple{ee.distance, std::array<double, 4>{1.0 - ee.s, ee.s, -(1.0 - ee.t), -ee.t},
+                    ee.normal};
+}
+}  // namespace
+
 bool CollisionSolver::vertex_triangle(Pass pass, int v, int t, double h) {
   const Primitive& tri = triangles_[static_cast<std::size_t>(t)];
-  const int bv = vertex_body_[static_cast<std::size_t>(v)];
-  const double thickness = pair_thickness(bv, tri.body);
-  const Surface& surface = pair_surface(bv, tri.body);
-  const std::array<int, 4> points{v, tri.v[0], tri.v[1], tri.v[2]};
-  std::array<Eigen::Vector3d, 4> x, d;
-  for (std::size_t k = 0; k < 4; ++k) x[k] = x0_.col(points[k]);
-
-  if (pass == Pass::proximity) {
-    const PointTriangle pt = point_triangle(x[0], x[1], x[2], x[3]);
-    if (pt.distance >= 2.0 * thickness) return false;  // farther: continuous detection's
-    const Stencil s = stencil(points, {1.0, -pt.weights[0], -pt.weights[1], -pt.weights[2]});
-    const double vn = relative(s, u_).dot(pt.normal);
-    if (pt.distance + h * vn >= thickness) return false;  // ends the step far enough apart
-    return respond(s, pt.normal, proximity_target(pt.distance, thickness, h),
-                   relative(s, v0_).dot(pt.normal), surface);
-  }
-
-  for (std::size_t k = 0; k < 4; ++k) d[k] = h * vertex_velocity(points[k], u_);
-  std::array<double, 3> times{};
-  const int roots = coplanarity_times(x, d, times);
-  for (int r = 0; r < roots; ++r) {
-    const double tau = times[static_cast<std::size_t>(r)];
-    std::array<Eigen::Vector3d, 4> y;
-    for (std::size_t k = 0; k < 4; ++k) y[k] = x[k] + tau * d[k];
-    const PointTriangle pt = point_triangle(y[0], y[1], y[2], y[3]);
-    if (pt.distance > kCcdTolerance * thickness) continue;
-    Eigen::Vector3d n = (y[2] - y[1]).cross(y[3] - y[1]);
-    n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : pt.normal;
-    const Stencil s = stencil(points, {1.0, -pt.weights[0], -pt.weights[1], -pt.weights[2]});
-    // Oriented from the triangle towards the side the point started on.
-    double start_gap =
-        (x[0] - (pt.weights[0] * x[1] + pt.weights[1] * x[2] + pt.weights[2] * x[3])).dot(n);
-    if (start_gap < 0.0 || (start_gap == 0.0 && relative(s, u_).dot(n) > 0.0)) {
-      n = -n;
-      start_gap = -start_gap;
-    }
-    if (pass == Pass::detect) {
-      if (one_zone(s)) return false;  // a zone translates: its own pairs cannot meet
-      meeting_.push_back(s);
-      return true;
-    }
-    const double target = (kCcdSeparation * thickness - start_gap) / h;
-    respond(s, n, target, relative(s, v0_).dot(n), surface);
-    return true;
-  }
-  return false;
+  return pair(pass, {v, tri.v[0], tri.v[1], tri.v[2]}, vertex_body_[static_cast<std::size_t>(v)],
+              tri.body, /*vertex_face=*/true, h);
 }
 
 bool CollisionSolver::edge_edge(Pass pass, int e, int f, double h) {
   const Primitive& a = edges_[static_cast<std::size_t>(e)];
   const Primitive& b = edges_[static_cast<std::size_t>(f)];
-  const double thickness = pair_thickness(a.body, b.body);
-  const Surface& surface = pair_surface(a.body, b.body);
-  const std::array<int, 4> points{a.v[0], a.v[1], b.v[0], b.v[1]};
+  return pair(pass, {a.v[0], a.v[1], b.v[0], b.v[1]}, a.body, b.body, /*vertex_face=*/false, h);
+}
+
+CollisionSolver::Closest CollisionSolver::closest(const std::array<Eigen::Vector3d, 4>& y,
+                                                  bool vertex_face) {
+  const auto [distance, beta, normal] =
+      vertex_face ? vertex_triangle_closest(y) : edge_edge_closest(y);
+  return {distance, beta, normal};
+}
+
+bool CollisionSolver::pair(Pass pass, const std::array<int, 4>& points, int body_a, int body_b,
+                           bool vertex_face, double h) {
+  const double thickness = pair_thickness(body_a, body_b);
+  const Surface& surface = pair_surface(body_a, body_b);
   std::array<Eigen::Vector3d, 4> x, d;
   for (std::size_t k = 0; k < 4; ++k) x[k] = x0_.col(points[k]);
-  auto beta = [](const EdgeEdge& ee) -> std::array<double, 4> {
-    return {1.0 - ee.s, ee.s, -(1.0 - ee.t), -ee.t};
-  };
 
   if (pass == Pass::proximity) {
-    const EdgeEdge ee = collide::edge_edge(x[0], x[1], x[2], x[3]);
-    if (ee.distance >= 2.0 * thickness) return false;
-    const Stencil s = stencil(points, beta(ee));
-    const double vn = relative(s, u_).dot(ee.normal);
-    if (ee.distance + h * vn >= thickness) return false;
-    return respond(s, ee.normal, proximity_target(ee.distance, thickness, h),
-                   relative(s, v0_).dot(ee.normal), surface);
+    const Closest c = closest(x, vertex_face);
+    if (c.distance >= 2.0 * thickness) return false;  // farther: continuous detection's
+    const Stencil s = stencil(points, c.beta);
+    const double vn = relative(s, u_).dot(c.normal);
+    if (c.distance + h * vn >= thickness) return false;  // ends the step far enough apart
+    return respond(s, c.normal, proximity_target(c.distance, thickness, h),
+                   relative(s, v0_).dot(c.normal), surface);
   }
 
+  // Continuous detection: the first time in the step at which the pair is within the tolerance,
+  // among the coplanarity cubic's roots and the end of the step (a path that ends exactly in
+  // contact need not change the cubic's sign).
   for (std::size_t k = 0; k < 4; ++k) d[k] = h * vertex_velocity(points[k], u_);
-  std::array<double, 3> times{};
-  const int roots = coplanarity_times(x, d, times);
-  for (int r = 0; r < roots; ++r) {
+  std::array<double, 4> times{};
+  std::array<double, 3> roots{};
+  const int n_roots = coplanarity_times(x, d, roots);
+  std::copy(roots.begin(), roots.begin() + n_roots, times.begin());
+  times[static_cast<std::size_t>(n_roots)] = 1.0;
+  for (int r = 0; r <= n_roots; ++r) {
     const double tau = times[static_cast<std::size_t>(r)];
     std::array<Eigen::Vector3d, 4> y;
     for (std::size_t k = 0; k < 4; ++k) y[k] = x[k] + tau * d[k];
-    const EdgeEdge ee = collide::edge_edge(y[0], y[1], y[2], y[3]);
-    if (ee.distance > kCcdTolerance * thickness) continue;
-    Eigen::Vector3d n = (y[1] - y[0]).cross(y[3] - y[2]);
-    n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : ee.normal;
-    const Stencil s = stencil(points, beta(ee));
-    double start_gap = ((x[0] + ee.s * (x[1] - x[0])) - (x[2] + ee.t * (x[3] - x[2]))).dot(n);
+    const Closest c = closest(y, vertex_face);
+    if (c.distance > kCcdTolerance * thickness) continue;
+    // The normal of the plane they share there (the triangle's, or both edges'), or the
+    // closest points' direction when that plane is degenerate.
+    Eigen::Vector3d n = vertex_face ? Eigen::Vector3d((y[2] - y[1]).cross(y[3] - y[1]))
+                                    : Eigen::Vector3d((y[1] - y[0]).cross(y[3] - y[2]));
+    n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : c.normal;
+    const Stencil s = stencil(points, c.beta);
+    // Oriented towards the side the first primitive started on.
+    double start_gap = 0.0;
+    for (std::size_t k = 0; k < 4; ++k) start_gap += c.beta[k] * x[k].dot(n);
     if (start_gap < 0.0 || (start_gap == 0.0 && relative(s, u_).dot(n) > 0.0)) {
       n = -n;
       start_gap = -start_gap;

@@ -99,8 +99,13 @@ class CollisionSolver {
   void gather(std::span<const CollisionBody> bodies, double h);
   void boxes(double h);
   int sweep(Pass pass, double h);  // pairs found (and, but for detect, answered)
+  struct Closest;
   bool vertex_triangle(Pass pass, int v, int t, double h);
   bool edge_edge(Pass pass, int e, int f, double h);
+  // One vertex–face (points v, a, b, c) or edge–edge (p0, p1, q0, q1) pair of bodies a and b.
+  bool pair(Pass pass, const std::array<int, 4>& points, int body_a, int body_b, bool vertex_face,
+            double h);
+  static Closest closest(const std::array<Eigen::Vector3d, 4>& y, bool vertex_face);
   Stencil stencil(const std::array<int, 4>& points, const std::array<double, 4>& beta) const;
   Eigen::Vector3d relative(const Stencil& s, const Eigen::Matrix3Xd& velocity) const;
   // Applies the contact response for normal n with normal speed target vn_target.
