@@ -1,5 +1,7 @@
 #include "ressort/scene/scene_loader.hpp"
 
+#include "ressort/meshes/body_def.hpp"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
@@ -377,6 +379,13 @@ Scene read_scene(const JsonNode& root, const std::filesystem::path& file,
   scene.model = to_model(def);
   scene.model.gravity = gravity;
   scene.initial = initial_state(def);
+  // The one body: its surface (a mesh's triangles and embedding) for drawing and contact.
+  if (scene.mesh) {
+    const BodyDef surface = meshes::body_def(*scene.mesh);
+    def.triangles = surface.triangles;
+    def.embedding = surface.embedding;
+  }
+  scene.bodies.push_back(SceneBody{scene.name, def, scene.mesh, 0});
 
   read_colliders(root, scene, file_name);
   read_settings(root, scene.settings);

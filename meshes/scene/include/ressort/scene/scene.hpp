@@ -9,12 +9,25 @@
 #include <memory>
 #include <string>
 
+#include <vector>
+
+#include "ressort/body_def.hpp"
 #include "ressort/meshes/network.hpp"
 #include "ressort/model.hpp"
 #include "ressort/state.hpp"
 #include "ressort/world.hpp"
 
 namespace ressort::scene {
+
+/// One body of a scene: its definition as World::add_body takes it (local particle indices,
+/// surface, embedding, collision settings), and where its particles sit in Scene::model and
+/// Scene::initial, which hold the bodies one after the other in file order.
+struct SceneBody {
+  std::string name;  ///< its "name", or the scene's name for a scene of one body
+  BodyDef def;       ///< particles, springs, pins, loads, surface and collision, local indices
+  std::shared_ptr<const meshes::Network> mesh;  ///< its "mesh" section's network, or null
+  int first_particle = 0;                       ///< index of its particle 0 in model / initial
+};
 
 /// Everything needed to build a World and run it for a fixed time.
 struct Scene {
@@ -28,6 +41,10 @@ struct Scene {
   /// The network of the scene's "mesh" section (surface, embedding, spring kinds, import
   /// report), or null for a scene that lists its particles.
   std::shared_ptr<const meshes::Network> mesh;
+  /// The scene's bodies, at least one: the one body of a scene without a "bodies" list.
+  /// `model` and `initial` are all of them concatenated (without the contacts between them:
+  /// make_world() builds the world that has those).
+  std::vector<SceneBody> bodies;
 
   /// Number of steps of settings.dt a run takes: round(duration / dt). A duration that is not a
   /// multiple of dt therefore ends at the nearest multiple (at most dt/2 away). load_scene()
