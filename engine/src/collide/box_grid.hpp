@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -27,8 +28,10 @@ class BoxGrid {
   void build(const std::vector<Aabb>& boxes, double cell) {
     inv_cell_ = 1.0 / cell;
     entries_.clear();
+    lo_.resize(boxes.size());
     for (std::size_t k = 0; k < boxes.size(); ++k) {
-      const auto lo = cell_of(boxes[k].lo), hi = cell_of(boxes[k].hi);
+      const Cell lo = cell_of(boxes[k].lo), hi = cell_of(boxes[k].hi);
+      lo_[k] = lo;
       for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
         for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
           for (std::int64_t l = lo[2]; l <= hi[2]; ++l)
@@ -39,12 +42,12 @@ class BoxGrid {
     });
   }
 
-  /// Calls f(k) once for each entered box k that overlaps `box` and whose overlap with it starts
-  /// in this cell: the cell of the overlap's lowest corner, so that a pair found through several
-  /// shared cells is reported once.
+  /// Calls f(k) once for each entered box k that overlaps `box`: in the cell where their overlap
+  /// starts (its lowest corner's cell, the larger of the two boxes' lowest cells), so that a
+  /// pair found through several shared cells is reported once.
   template <class F>
   void query(const Aabb& box, const std::vector<Aabb>& boxes, F&& f) const {
-    const auto lo = cell_of(box.lo), hi = cell_of(box.hi);
+    const Cell lo = cell_of(box.lo), hi = cell_of(box.hi);
     for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
       for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
         for (std::int64_t l = lo[2]; l <= hi[2]; ++l) {
@@ -52,23 +55,26 @@ class BoxGrid {
           auto it = std::lower_bound(entries_.begin(), entries_.end(), here,
                                      [](const Entry& e, std::uint64_t k) { return e.key < k; });
           for (; it != entries_.end() && it->key == here; ++it) {
-            const Aabb& other = boxes[it->box];
-            if (!box.overlaps(other)) continue;
-            if (key(cell_of(box.lo.cwiseMax(other.lo))) != here) continue;
+            const Cell& other = lo_[it->box];
+            if (std::max(lo[0], other[0]) != i || std::max(lo[1], other[1]) != j ||
+                std::max(lo[2], other[2]) != l)
+              continue;
+            if (!box.overlaps(boxes[it->box])) continue;
             f(it->box);
           }
         }
   }
 
  private:
+  using Cell = std::array<std::int64_t, 3>;
   struct Entry {
     std::uint64_t key;
     std::uint32_t box;
   };
   // Cell coordinates clamped to ±2^20 cells: far cells merge into the border ones, which only
   // adds candidates (the overlap test still decides), never loses one.
-  std::array<std::int64_t, 3> cell_of(const Eigen::Vector3d& x) const {
-    std::array<std::int64_t, 3> c{};
+  Cell cell_of(const Eigen::Vector3d& x) const {
+    Cell c{};
     for (int k = 0; k < 3; ++k) {
       const double v = std::floor(x[k] * inv_cell_);
       c[static_cast<std::size_t>(k)] =
@@ -76,13 +82,14 @@ class BoxGrid {
     }
     return c;
   }
-  static std::uint64_t key(const std::array<std::int64_t, 3>& c) {
+  static std::uint64_t key(const Cell& c) {
     auto bits = [](std::int64_t v) { return static_cast<std::uint64_t>(v + kRange); };
     return bits(c[0]) << 42 | bits(c[1]) << 21 | bits(c[2]);
   }
   static constexpr std::int64_t kRange = std::int64_t{1} << 20;
   double inv_cell_ = 1.0;
   std::vector<Entry> entries_;
+  std::vector<Cell> lo_;  // each box's lowest cell
 };
 
 }  // namespace ressort::collide

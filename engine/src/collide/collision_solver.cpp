@@ -38,6 +38,9 @@ CollisionReport CollisionSolver::solve(std::span<const CollisionBody> bodies, do
   gather(bodies, h);
   if (triangles_.empty() && edges_.empty()) return report;
 
+  // Start distances are found by the first pass that tests a pair, for this step.
+  std::fill(vt_start_.begin(), vt_start_.end(), kUnknown);
+  std::fill(ee_start_.begin(), ee_start_.end(), kUnknown);
   boxes(h);
   report.proximity = sweep(Pass::proximity, h);
   int met = 0;
@@ -81,6 +84,12 @@ CollisionReport CollisionSolver::solve(std::span<const CollisionBody> bodies, do
 }
 
 void CollisionSolver::gather(std::span<const CollisionBody> bodies, double h) {
+  // The candidate pairs carry over from the last step only for the same bodies and surfaces.
+  bool same = bodies.size() == bodies_.size();
+  for (std::size_t b = 0; same && b < bodies.size(); ++b)
+    same = bodies[b].surface == bodies_[b].surface && bodies[b].settings == bodies_[b].settings &&
+           bodies[b].model->size() == bodies_[b].model->size();
+  if (!same) candidates_valid_ = false;
   bodies_.assign(bodies.begin(), bodies.end());
   const std::size_t n = bodies_.size();
   vertex_offset_.assign(n + 1, 0);
@@ -137,39 +146,91 @@ Eigen::Vector3d CollisionSolver::vertex_velocity(int v, const Eigen::Matrix3Xd& 
 void CollisionSolver::boxes(double h) {
   const Eigen::Index vertices = x0_.cols();
   vertex_boxes_.resize(static_cast<std::size_t>(vertices));
+  displacement_.resize(static_cast<std::size_t>(vertices));
+  bool escaped = !candidates_valid_;
   for (Eigen::Index v = 0; v < vertices; ++v) {
-    const double pad = bodies_[static_cast<std::size_t>(vertex_body_[static_cast<std::size_t>(v)])]
-                           .settings->thickness;
-    const Eigen::Vector3d a = x0_.col(v), b = a + h * vertex_velocity(static_cast<int>(v), u_);
-    vertex_boxes_[static_cast<std::size_t>(v)] = {a.cwiseMin(b).array() - pad,
-                                                  a.cwiseMax(b).array() + pad};
+    const std::size_t k = static_cast<std::size_t>(v);
+    const double pad = bodies_[static_cast<std::size_t>(vertex_body_[k])].settings->thickness;
+    const Eigen::Vector3d step = h * vertex_velocity(static_cast<int>(v), u_);
+    const Eigen::Vector3d a = x0_.col(v), b = a + step;
+    displacement_[k] = step.norm();
+    vertex_boxes_[k] = {a.cwiseMin(b).array() - pad, a.cwiseMax(b).array() + pad};
+    if (!escaped)
+      escaped = (vertex_boxes_[k].lo.array() < loose_vertex_boxes_[k].lo.array()).any() ||
+                (vertex_boxes_[k].hi.array() > loose_vertex_boxes_[k].hi.array()).any();
   }
-  auto of = [&](const Primitive& p, int corners) {
-    Aabb box = vertex_boxes_[static_cast<std::size_t>(p.v[0])];
-    for (int k = 1; k < corners; ++k)
-      box = merge(box, vertex_boxes_[static_cast<std::size_t>(p.v[static_cast<std::size_t>(k)])]);
-    return box;
-  };
-  triangle_boxes_.resize(triangles_.size());
-  edge_boxes_.resize(edges_.size());
-  double sum = 0.0, largest = 0.0;
+  primitive_boxes(vertex_boxes_, triangle_boxes_, edge_boxes_);
+  if (escaped) candidates();
+}
+
+void CollisionSolver::primitive_boxes(const std::vector<Aabb>& vertex, std::vector<Aabb>& triangle,
+                                      std::vector<Aabb>& edge) const {
+  triangle.resize(triangles_.size());
+  edge.resize(edges_.size());
   for (std::size_t t = 0; t < triangles_.size(); ++t) {
-    triangle_boxes_[t] = of(triangles_[t], 3);
-    const double extent = (triangle_boxes_[t].hi - triangle_boxes_[t].lo).maxCoeff();
+    const auto& v = triangles_[t].v;
+    triangle[t] =
+        merge(merge(vertex[static_cast<std::size_t>(v[0])], vertex[static_cast<std::size_t>(v[1])]),
+              vertex[static_cast<std::size_t>(v[2])]);
+  }
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    const auto& v = edges_[e].v;
+    edge[e] = merge(vertex[static_cast<std::size_t>(v[0])], vertex[static_cast<std::size_t>(v[1])]);
+  }
+}
+
+// The candidate pairs: primitives whose loose boxes (the swept boxes grown by two more
+// thicknesses) overlap. Every pass of every step tests the current boxes of these pairs, and the
+// candidates are found again only when a box leaves its loose box (or the bodies change): a pair
+// whose current boxes overlap always has overlapping loose boxes, so none is missed.
+void CollisionSolver::candidates() {
+  candidates_valid_ = true;
+  loose_vertex_boxes_.resize(vertex_boxes_.size());
+  for (std::size_t v = 0; v < vertex_boxes_.size(); ++v) {
+    const double pad = 2.0 * bodies_[static_cast<std::size_t>(vertex_body_[v])].settings->thickness;
+    loose_vertex_boxes_[v] = {vertex_boxes_[v].lo.array() - pad, vertex_boxes_[v].hi.array() + pad};
+  }
+  primitive_boxes(loose_vertex_boxes_, loose_triangle_boxes_, loose_edge_boxes_);
+  // Cells the size of a typical element, but never so small that the largest spans more than
+  // eight per axis (a fast element would otherwise enter thousands of cells).
+  double sum = 0.0, largest = 0.0;
+  const std::vector<Aabb>& sizing = triangles_.empty() ? loose_edge_boxes_ : loose_triangle_boxes_;
+  for (const Aabb& b : sizing) {
+    const double extent = (b.hi - b.lo).maxCoeff();
     sum += extent;
     largest = std::max(largest, extent);
   }
-  for (std::size_t e = 0; e < edges_.size(); ++e) edge_boxes_[e] = of(edges_[e], 2);
-  // Cells the size of a typical element, but never so small that the largest spans more than
-  // eight per axis (a fast element would otherwise enter thousands of cells).
-  const double mean = triangles_.empty() ? 0.0 : sum / static_cast<double>(triangles_.size());
+  const double mean = sizing.empty() ? 0.0 : sum / static_cast<double>(sizing.size());
   double cell = std::max(mean, largest / 8.0);
-  if (!(cell > 0.0)) {
-    for (const Aabb& b : edge_boxes_) cell = std::max(cell, (b.hi - b.lo).maxCoeff());
-    if (!(cell > 0.0)) cell = 1.0;
+  if (!(cell > 0.0)) cell = 1.0;
+
+  vt_pairs_.clear();
+  ee_pairs_.clear();
+  if (!triangles_.empty()) {
+    triangle_grid_.build(loose_triangle_boxes_, cell);
+    for (std::size_t v = 0; v < loose_vertex_boxes_.size(); ++v) {
+      const int bv = vertex_body_[v];
+      triangle_grid_.query(loose_vertex_boxes_[v], loose_triangle_boxes_, [&](std::uint32_t t) {
+        const Primitive& tri = triangles_[t];
+        if (!pair_allowed(bv, tri.body)) return;
+        if (bv == tri.body && shares_vertex({static_cast<int>(v), 0, 0}, 1, tri.v, 3)) return;
+        vt_pairs_.push_back({static_cast<int>(v), static_cast<int>(t)});
+      });
+    }
   }
-  triangle_grid_.build(triangle_boxes_, cell);
-  edge_grid_.build(edge_boxes_, cell);
+  edge_grid_.build(loose_edge_boxes_, cell);
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    const Primitive& a = edges_[e];
+    edge_grid_.query(loose_edge_boxes_[e], loose_edge_boxes_, [&](std::uint32_t f) {
+      if (f <= e) return;  // each pair once
+      const Primitive& b = edges_[f];
+      if (!pair_allowed(a.body, b.body)) return;
+      if (a.body == b.body && shares_vertex(a.v, 2, b.v, 2)) return;
+      ee_pairs_.push_back({static_cast<int>(e), static_cast<int>(f)});
+    });
+  }
+  vt_start_.assign(vt_pairs_.size(), kUnknown);
+  ee_start_.assign(ee_pairs_.size(), kUnknown);
 }
 
 bool CollisionSolver::pair_allowed(int a, int b) const {
@@ -190,24 +251,26 @@ const Surface& CollisionSolver::pair_surface(int a, int b) const {
 
 int CollisionSolver::sweep(Pass pass, double h) {
   int found = 0;
-  for (std::size_t v = 0; v < vertex_boxes_.size(); ++v) {
-    const int bv = vertex_body_[v];
-    triangle_grid_.query(vertex_boxes_[v], triangle_boxes_, [&](std::uint32_t t) {
-      const Primitive& tri = triangles_[t];
-      if (!pair_allowed(bv, tri.body)) return;
-      if (bv == tri.body && shares_vertex({static_cast<int>(v), 0, 0}, 1, tri.v, 3)) return;
-      if (vertex_triangle(pass, static_cast<int>(v), static_cast<int>(t), h)) ++found;
-    });
+  for (std::size_t k = 0; k < vt_pairs_.size(); ++k) {
+    const auto [v, t] = vt_pairs_[k];
+    if (!vertex_boxes_[static_cast<std::size_t>(v)].overlaps(
+            triangle_boxes_[static_cast<std::size_t>(t)]))
+      continue;
+    const Primitive& tri = triangles_[static_cast<std::size_t>(t)];
+    if (pair(pass, {v, tri.v[0], tri.v[1], tri.v[2]}, vertex_body_[static_cast<std::size_t>(v)],
+             tri.body, /*vertex_face=*/true, h, vt_start_[k]))
+      ++found;
   }
-  for (std::size_t e = 0; e < edges_.size(); ++e) {
-    const Primitive& a = edges_[e];
-    edge_grid_.query(edge_boxes_[e], edge_boxes_, [&](std::uint32_t f) {
-      if (f <= e) return;  // each pair once
-      const Primitive& b = edges_[f];
-      if (!pair_allowed(a.body, b.body)) return;
-      if (a.body == b.body && shares_vertex(a.v, 2, b.v, 2)) return;
-      if (edge_edge(pass, static_cast<int>(e), static_cast<int>(f), h)) ++found;
-    });
+  for (std::size_t k = 0; k < ee_pairs_.size(); ++k) {
+    const auto [e, f] = ee_pairs_[k];
+    if (!edge_boxes_[static_cast<std::size_t>(e)].overlaps(
+            edge_boxes_[static_cast<std::size_t>(f)]))
+      continue;
+    const Primitive& a = edges_[static_cast<std::size_t>(e)];
+    const Primitive& b = edges_[static_cast<std::size_t>(f)];
+    if (pair(pass, {a.v[0], a.v[1], b.v[0], b.v[1]}, a.body, b.body, /*vertex_face=*/false, h,
+             ee_start_[k]))
+      ++found;
   }
   return found;
 }
@@ -297,18 +360,6 @@ auto edge_edge_closest(const std::array<Eigen::Vector3d, 4>& y) {
 }
 }  // namespace
 
-bool CollisionSolver::vertex_triangle(Pass pass, int v, int t, double h) {
-  const Primitive& tri = triangles_[static_cast<std::size_t>(t)];
-  return pair(pass, {v, tri.v[0], tri.v[1], tri.v[2]}, vertex_body_[static_cast<std::size_t>(v)],
-              tri.body, /*vertex_face=*/true, h);
-}
-
-bool CollisionSolver::edge_edge(Pass pass, int e, int f, double h) {
-  const Primitive& a = edges_[static_cast<std::size_t>(e)];
-  const Primitive& b = edges_[static_cast<std::size_t>(f)];
-  return pair(pass, {a.v[0], a.v[1], b.v[0], b.v[1]}, a.body, b.body, /*vertex_face=*/false, h);
-}
-
 CollisionSolver::Closest CollisionSolver::closest(const std::array<Eigen::Vector3d, 4>& y,
                                                   bool vertex_face) {
   const auto [distance, beta, normal] =
@@ -317,7 +368,7 @@ CollisionSolver::Closest CollisionSolver::closest(const std::array<Eigen::Vector
 }
 
 bool CollisionSolver::pair(Pass pass, const std::array<int, 4>& points, int body_a, int body_b,
-                           bool vertex_face, double h) {
+                           bool vertex_face, double h, double& start_distance) {
   const double thickness = pair_thickness(body_a, body_b);
   const Surface& surface = pair_surface(body_a, body_b);
   std::array<Eigen::Vector3d, 4> x, d;
@@ -325,6 +376,7 @@ bool CollisionSolver::pair(Pass pass, const std::array<int, 4>& points, int body
 
   if (pass == Pass::proximity) {
     const Closest c = closest(x, vertex_face);
+    start_distance = c.distance;
     if (c.distance >= 2.0 * thickness) return false;  // farther: continuous detection's
     const Stencil s = stencil(points, c.beta);
     const double vn = relative(s, u_).dot(c.normal);
@@ -333,9 +385,21 @@ bool CollisionSolver::pair(Pass pass, const std::array<int, 4>& points, int body
                    relative(s, v0_).dot(c.normal), surface);
   }
 
-  // Continuous detection: the first time in the step at which the pair is within the tolerance,
-  // among the coplanarity cubic's roots and the end of the step (a path that ends exactly in
-  // contact need not change the cubic's sign).
+  // Continuous detection. First a bound: every point of a primitive moves by at most the largest
+  // displacement of its corners, so primitives that start farther apart than their two largest
+  // displacements (and the tolerance) cannot meet in this step.
+  if (std::isnan(start_distance)) start_distance = closest(x, vertex_face).distance;
+  const auto moved = [&](std::size_t from, std::size_t to) {
+    double m = 0.0;
+    for (std::size_t k = from; k < to; ++k)
+      m = std::max(m, displacement_[static_cast<std::size_t>(points[k])]);
+    return m;
+  };
+  const std::size_t split = vertex_face ? 1 : 2;
+  if (start_distance - moved(0, split) - moved(split, 4) > kCcdTolerance * thickness) return false;
+  // Then the first time in the step at which the pair is within the tolerance, among the
+  // coplanarity cubic's roots and the end of the step (a path that ends exactly in contact need
+  // not change the cubic's sign).
   for (std::size_t k = 0; k < 4; ++k) d[k] = h * vertex_velocity(points[k], u_);
   std::array<double, 4> times{};
   std::array<double, 3> roots{};

@@ -24,6 +24,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -98,13 +99,15 @@ class CollisionSolver {
 
   void gather(std::span<const CollisionBody> bodies, double h);
   void boxes(double h);
+  void primitive_boxes(const std::vector<Aabb>& vertex, std::vector<Aabb>& triangle,
+                       std::vector<Aabb>& edge) const;
+  void candidates();
   int sweep(Pass pass, double h);  // pairs found (and, but for detect, answered)
   struct Closest;
-  bool vertex_triangle(Pass pass, int v, int t, double h);
-  bool edge_edge(Pass pass, int e, int f, double h);
-  // One vertex–face (points v, a, b, c) or edge–edge (p0, p1, q0, q1) pair of bodies a and b.
+  // One vertex–face (points v, a, b, c) or edge–edge (p0, p1, q0, q1) pair of bodies a and b;
+  // start_distance caches their distance at the start of the step (NaN: not yet known).
   bool pair(Pass pass, const std::array<int, 4>& points, int body_a, int body_b, bool vertex_face,
-            double h);
+            double h, double& start_distance);
   static Closest closest(const std::array<Eigen::Vector3d, 4>& y, bool vertex_face);
   Stencil stencil(const std::array<int, 4>& points, const std::array<double, 4>& beta) const;
   Eigen::Vector3d relative(const Stencil& s, const Eigen::Matrix3Xd& velocity) const;
@@ -131,6 +134,12 @@ class CollisionSolver {
   Eigen::VectorXd inv_mass_;
   std::vector<Aabb> vertex_boxes_, triangle_boxes_, edge_boxes_;
   BoxGrid triangle_grid_, edge_grid_;
+  std::vector<Aabb> loose_vertex_boxes_, loose_triangle_boxes_, loose_edge_boxes_;
+  std::vector<std::array<int, 2>> vt_pairs_, ee_pairs_;  // candidate pairs
+  std::vector<double> vt_start_, ee_start_;  // their distance at the start of the step, m
+  std::vector<double> displacement_;         // |h u| of each surface vertex in this pass, m
+  static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+  bool candidates_valid_ = false;
   std::vector<Surface> surfaces_;   // pair surfaces, bodies × bodies
   std::vector<int> zone_;           // union-find parents over particles
   Eigen::Matrix3Xd zone_momentum_;  // per zone root: Σ m u, Σ m, a pinned member, members
