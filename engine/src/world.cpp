@@ -92,7 +92,7 @@ struct World::Impl {
   std::optional<SurfaceHit> grab;
   collide::CollisionSolver collision_solver;
   std::vector<collide::CollisionBody> participants;
-  collide::CollisionReport collision_report;
+  CollisionStats collision_stats;
   std::vector<GuardVerdict> verdicts;  // of the last step, by body slot
 
   // --- handles ---
@@ -264,7 +264,7 @@ struct World::Impl {
     });
     if (!self && with_bodies < 2) return false;
     const collide::CollisionReport r = collision_solver.solve(participants, h);
-    collision_report = r;
+    collision_stats += r;
     return r.proximity + r.ccd > 0;
   }
 
@@ -1024,6 +1024,8 @@ Residual World::residual() const { return residual(only(*this)); }
 double World::omega_max() const { return impl_->omega_of(impl_->only_body()); }
 
 const SolverStats& World::solver_stats() const { return impl_->solver_stats; }
+
+const CollisionStats& World::collision_stats() const { return impl_->collision_stats; }
 
 std::int64_t World::force_evaluations() const {
   std::int64_t n = 0;

@@ -7,6 +7,7 @@ add_executable(compare_tests
   reference_test.cpp
   compare_command_test.cpp
   body_contact_test.cpp
+  bullet_bodies_test.cpp
 )
 # body_contact_test.cpp builds its bodies with the engine tests' fixtures (world_fixtures.hpp).
 target_include_directories(compare_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -18,3 +19,11 @@ target_compile_definitions(compare_tests PRIVATE
   RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
 add_dependencies(compare_tests ressort)
 gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# A cloth folding onto itself, checked by the exact intersection count every 10 ms: about a
+# minute in release, many under the sanitizers, so labelled `long` (the asan test preset leaves
+# those out; the collision code runs there through body_contact_test.cpp).
+add_executable(compare_long_tests cloth_fold_test.cpp)
+target_include_directories(compare_long_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
+target_link_libraries(compare_long_tests PRIVATE ressort::compare GTest::gtest_main ressort_warnings)
+gtest_discover_tests(compare_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 900)

@@ -9,7 +9,7 @@ target_compile_definitions(run_command_tests PRIVATE
 add_dependencies(run_command_tests ressort)
 gtest_discover_tests(run_command_tests DISCOVERY_TIMEOUT 60)
 
-# The stability study and the sweep over the extreme suite: label `study`, which the asan test
+# The stability study and the sweep over the extreme suite: label `long`, which the asan test
 # preset excludes (CMakePresets.json) — 15-20 min each under the sanitizers, 40 s in release.
 add_executable(extreme_study_tests extreme_studies_test.cpp)
 target_link_libraries(extreme_study_tests PRIVATE GTest::gtest_main ressort_warnings)
@@ -17,7 +17,7 @@ target_compile_definitions(extreme_study_tests PRIVATE
   RESSORT_CLI="$<TARGET_FILE:ressort>"
   RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
 add_dependencies(extreme_study_tests ressort)
-gtest_discover_tests(extreme_study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS study)
+gtest_discover_tests(extreme_study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long)
 
 # `ressort info` on mesh and scene files, and `ressort run --export-frames`.
 add_executable(info_command_tests info_command_test.cpp export_frames_test.cpp)

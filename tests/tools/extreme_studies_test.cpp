@@ -1,5 +1,5 @@
 // The stability study and the sweep over the stiff and extreme suite: both end with exit 0 and no
-// NaN or Inf in any output. Labelled `study` (tests/tools/CMakeLists.txt): the release stage runs
+// NaN or Inf in any output. Labelled `long` (tests/tools/CMakeLists.txt): the release stage runs
 // them; the sanitizer stage leaves them out, as its run time there is 15-20 min each and the same
 // code paths run under the sanitizers in stability_command_test.cpp and sweep_command_test.cpp.
 #include <string>

@@ -26,6 +26,25 @@ struct CollisionSettings {
   std::uint32_t mask = ~std::uint32_t{0};
 };
 
+/// What the collision handling between and within bodies did, summed over the steps so far
+/// (World::collision_stats; engine/README.md, "Collisions between bodies").
+struct CollisionStats {
+  std::int64_t proximity = 0;       ///< proximity impulses (resting and sliding contact)
+  std::int64_t ccd = 0;             ///< continuous-detection impulses (pairs met in a step)
+  std::int64_t ccd_passes = 0;      ///< passes of continuous detection
+  std::int64_t zone_rounds = 0;     ///< impact-zone rounds (the fail-safe)
+  std::int64_t zone_particles = 0;  ///< particles moved as impact zones
+  /// Adds another count (one step's) to this one.
+  CollisionStats& operator+=(const CollisionStats& o) {
+    proximity += o.proximity;
+    ccd += o.ccd;
+    ccd_passes += o.ccd_passes;
+    zone_rounds += o.zone_rounds;
+    zone_particles += o.zone_particles;
+    return *this;
+  }
+};
+
 /// The coefficients of one contact pair, from the two surfaces (the same surface for
 /// self-contact): friction coefficients by geometric mean, √(μ_A μ_B) (1 with 1 is 1, anything
 /// with a frictionless surface is frictionless, and μs ≥ μd holds for the pair when it holds for

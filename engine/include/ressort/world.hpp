@@ -233,6 +233,9 @@ class World {
 
   /// Implicit-solver counters, summed over bodies (zero for the explicit integrators).
   const SolverStats& solver_stats() const;
+  /// Collision counters between and within bodies, summed over the steps so far (zero when no
+  /// body has collisions on).
+  const CollisionStats& collision_stats() const;
   /// Evaluations of the forces F(x, v) made by step() so far, summed over bodies: 1 per step
   /// for the Euler schemes, Störmer–Verlet, leapfrog and Taylor-2 (which adds one Jacobian
   /// product), 2 for midpoint and Heun, 4 for rk4, 1 for implicit Euler (its Jacobian assembly

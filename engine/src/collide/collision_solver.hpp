@@ -53,14 +53,8 @@ struct CollisionBody {
   std::vector<char>* touched;  // set for each particle a collision moved
 };
 
-/// What one solve did.
-struct CollisionReport {
-  int proximity = 0;       ///< proximity impulses
-  int ccd = 0;             ///< continuous-detection impulses
-  int ccd_passes = 0;      ///< passes of continuous detection made
-  int zone_rounds = 0;     ///< impact-zone rounds (0: none needed)
-  int zone_particles = 0;  ///< particles moved as impact zones
-};
+/// What one solve did (one step's counts).
+using CollisionReport = CollisionStats;
 
 class CollisionSolver {
  public:
