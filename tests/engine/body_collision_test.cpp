@@ -186,6 +186,49 @@ TEST(BodyCollisions, FrictionBetweenBodiesHoldsBelowAndSlidesAboveTheStaticLimit
   EXPECT_NEAR(slide.slip, expected, 0.03 * expected) << slide.v0;
 }
 
+// The case: a jelly cube on a pinned cloth sheet, tilted by turning gravity as above.
+// With μd = μs (0.4 for the pair: 0.64 and 0.25 on each side) the slip cascade of a tall elastic
+// cube cannot start a slide below μs, so the static threshold is what is measured: the cube's
+// bottom layer holds at tan α = μs − 0.05 and slides at μs + 0.05.
+double jelly_on_cloth_slip(double tan_alpha) {
+  const double alpha = std::atan(tan_alpha), g = 9.81, h = 5e-4;
+  BodyDef sheet = cloth_def(9, 1.0, 0.0, 500.0, 0.05);  // 9×9 particles, all pinned
+  for (int i = 0; i < sheet.size(); ++i) sheet.pins.push_back(i);
+  sheet.collision.with_bodies = true;
+  sheet.collision.thickness = 0.004;
+  sheet.collision.surface = {0.64, 0.64, 0.0};
+  BodyDef jelly = jelly_cube_def(3, 0.1, {-0.05, 0.004, -0.05}, 0.5, 4000.0, 1.0);
+  jelly.collision.with_bodies = true;
+  jelly.collision.thickness = 0.004;
+  jelly.collision.surface = {0.25, 0.25, 0.0};
+  World world(settings_at(h), Vector3d(0, -g, 0));
+  world.add_body(sheet);
+  const BodyId b = world.add_body(jelly);
+  auto bottom_x = [&]() {  // the bottom layer: particles (i, 0, l), index 9 i + l
+    double sum = 0.0;
+    for (int i = 0; i < 3; ++i)
+      for (int l = 0; l < 3; ++l) sum += world.state(b).x(0, 9 * i + l);
+    return sum / 9.0;
+  };
+  for (int k = 1; k <= 1000; ++k) {
+    const double theta = alpha * k / 1000;
+    world.set_gravity(Vector3d(g * std::sin(theta), -g * std::cos(theta), 0.0));
+    world.step();
+  }
+  const double before = bottom_x();
+  for (int k = 0; k < 1000; ++k) world.step();
+  return bottom_x() - before;
+}
+
+TEST(BodyCollisions, AJellyCubeOnAPinnedClothHoldsBelowAndSlidesAboveTheStaticLimit) {
+  // Held: below 10 µm in 0.5 s — the cube's back rows, which carry less of its weight, slip by
+  // fractions of a micrometre before the front takes the load (2e-7 m measured), four orders
+  // below a slide; sliding: at least 1 cm in the last 0.5 s (it accelerates at
+  // g (sin α − μ cos α) ≈ 0.45 m/s², ≥ 5.6 cm from rest).
+  EXPECT_LT(std::abs(jelly_on_cloth_slip(0.4 - 0.05)), 1e-5);
+  EXPECT_GT(jelly_on_cloth_slip(0.4 + 0.05), 0.01);
+}
+
 TEST(BodyCollisions, SelfCollisionThicknessMustBeBelowHalfTheShortestEdge) {
   BodyDef cloth = cloth_def(5, 1.0);  // edges 0.25 m (diagonals longer)
   cloth.collision.self = true;
