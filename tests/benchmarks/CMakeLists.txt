@@ -6,3 +6,10 @@ target_link_libraries(engine_step_bench PRIVATE ressort::engine benchmark::bench
 # A smoke run so the benchmark cannot rot unnoticed; it asserts nothing about speed.
 add_test(NAME benchmark.engine_step.smoke
          COMMAND engine_step_bench --benchmark_min_time=0.001 --benchmark_filter=rk4|implicit)
+
+# Self-collision of a folded cloth, 32², 64², 128², with and without (engine/README.md §15).
+add_executable(collision_bench collision_bench.cpp)
+target_include_directories(collision_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
+target_link_libraries(collision_bench PRIVATE ressort::engine benchmark::benchmark ressort_warnings)
+add_test(NAME benchmark.collision.smoke
+         COMMAND collision_bench --benchmark_min_time=0.001 --benchmark_filter=/32)

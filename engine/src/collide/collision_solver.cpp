@@ -150,7 +150,9 @@ void CollisionSolver::boxes(double h) {
   bool escaped = !candidates_valid_;
   for (Eigen::Index v = 0; v < vertices; ++v) {
     const std::size_t k = static_cast<std::size_t>(v);
-    const double pad = bodies_[static_cast<std::size_t>(vertex_body_[k])].settings->thickness;
+    // Half the body's thickness: two boxes then overlap whenever their primitives come within
+    // the pair's thickness ½ (h_A + h_B) of each other during the step.
+    const double pad = 0.5 * bodies_[static_cast<std::size_t>(vertex_body_[k])].settings->thickness;
     const Eigen::Vector3d step = h * vertex_velocity(static_cast<int>(v), u_);
     const Eigen::Vector3d a = x0_.col(v), b = a + step;
     displacement_[k] = step.norm();
@@ -179,15 +181,15 @@ void CollisionSolver::primitive_boxes(const std::vector<Aabb>& vertex, std::vect
   }
 }
 
-// The candidate pairs: primitives whose loose boxes (the swept boxes grown by two more
-// thicknesses) overlap. Every pass of every step tests the current boxes of these pairs, and the
+// The candidate pairs: primitives whose loose boxes (the swept boxes grown by another half
+// thickness) overlap. Every pass of every step tests the current boxes of these pairs, and the
 // candidates are found again only when a box leaves its loose box (or the bodies change): a pair
 // whose current boxes overlap always has overlapping loose boxes, so none is missed.
 void CollisionSolver::candidates() {
   candidates_valid_ = true;
   loose_vertex_boxes_.resize(vertex_boxes_.size());
   for (std::size_t v = 0; v < vertex_boxes_.size(); ++v) {
-    const double pad = 2.0 * bodies_[static_cast<std::size_t>(vertex_body_[v])].settings->thickness;
+    const double pad = 0.5 * bodies_[static_cast<std::size_t>(vertex_body_[v])].settings->thickness;
     loose_vertex_boxes_[v] = {vertex_boxes_[v].lo.array() - pad, vertex_boxes_[v].hi.array() + pad};
   }
   primitive_boxes(loose_vertex_boxes_, loose_triangle_boxes_, loose_edge_boxes_);
