@@ -2,6 +2,9 @@
 // an n×n cloth of 1 m folded in half onto itself on a floor — every vertex of the upper layer in
 // proximity contact with the lower one — stepped with self-collision on and off. The difference
 // is the collision handling's cost, reported per particle and as a multiple of the step without.
+// 32² and 64² only: the 128² fold blows up at its crease within 12 ms of simulated time, with or
+// without collisions and at h = 5e-5 s or 2.5e-5 s (before its layers touch), so it measures
+// nothing yet (engine/README.md §15, "Cost").
 // Run: build/bin/collision_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
@@ -23,9 +26,15 @@ World folded_cloth(int n, bool collide) {
   const double spacing = 1.0 / (n - 1), thickness = 0.25 * spacing;
   for (int i = 0; i < cloth.size(); ++i) {
     Vector3d& p = *reinterpret_cast<Vector3d*>(cloth.positions.col(i).data());
-    if (p.x() > 0.0) p = Vector3d(-p.x(), 2.55 * thickness, p.z());
-    else p.y() = 0.5 * thickness;
+    if (p.x() > 0.0)
+      p = Vector3d(-p.x(), 2.55 * thickness, p.z());
+    else
+      p.y() = 0.5 * thickness;
   }
+  // Springs at rest in the folded shape: the crease is not a load (at 128² its springs, strained
+  // from their flat lengths, would throw the cloth apart in a few steps).
+  for (Spring& sp : cloth.springs)
+    sp.rest_length = (cloth.positions.col(sp.j) - cloth.positions.col(sp.i)).norm();
   cloth.collision.self = collide;
   cloth.collision.thickness = thickness;
   cloth.collision.surface = {0.3, 0.2, 0.0};
@@ -61,10 +70,8 @@ void BM_Folded(benchmark::State& st, bool collide) {
   }
 }
 
-BENCHMARK_CAPTURE(BM_Folded, self_collision, true)
-    ->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Folded, no_collision, false)
-    ->Arg(32)->Arg(64)->Arg(128)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Folded, self_collision, true)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Folded, no_collision, false)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
