@@ -27,9 +27,9 @@ std::int64_t self_intersections(const World& world, BodyId id) {
 }
 
 struct Fold {
-  std::int64_t worst = 0;        // most intersecting pairs at any frame
-  CollisionStats stats;          // what the collision handling did
-  double kinetic = 0.0;          // J, at the end
+  std::int64_t worst = 0;              // most intersecting pairs at any frame
+  CollisionStats stats;                // what the collision handling did
+  double kinetic = 0.0;                // J, at the end
   Vector3d centre = Vector3d::Zero();  // m, at the end
 };
 
@@ -92,7 +92,7 @@ TEST(ClothFold, AClothDrapedOverARodComesToRestWithoutCrossingItselfSemiImplicit
   const Fold f = run_fold(false, Integrator::semi_implicit_euler, 1e-4, 1.5);
   EXPECT_EQ(f.worst, 0);
   EXPECT_GT(f.stats.proximity, 0);
-  EXPECT_LT(f.kinetic, 1e-3);  // J; it fell from 0.5 m with 0.49 J of potential energy
+  EXPECT_LT(f.kinetic, 1e-3);     // J; it fell from 0.5 m with 0.49 J of potential energy
   EXPECT_GT(f.centre.y(), 0.05);  // held by the rod
 }
 TEST(ClothFold, AClothDrapedOverARodComesToRestWithoutCrossingItselfImplicit) {
