@@ -11,6 +11,7 @@ add_library(ressort_scene
   src/overrides.cpp
   src/json_file.cpp
   src/mesh_section.cpp
+  src/body_section.cpp
   src/scene_world.cpp
 )
 add_library(ressort::scene ALIAS ressort_scene)

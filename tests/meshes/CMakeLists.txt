@@ -1,11 +1,13 @@
 # Scene loader tests, and the shipped scenes checked against the published JSON Schema
 # (meshes/scene/scene.schema.json): only when ressort::scene is built.
 if(RESSORT_BUILD_SCENE)
-add_executable(scene_tests scene_loader_test.cpp scene_colliders_test.cpp)
+add_executable(scene_tests scene_loader_test.cpp scene_colliders_test.cpp scene_bodies_test.cpp)
 target_link_libraries(scene_tests PRIVATE ressort::scene GTest::gtest_main ressort_warnings)
 target_compile_definitions(scene_tests PRIVATE
   RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}"
-  RESSORT_BAD_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes")
+  RESSORT_BAD_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_scenes"
+  RESSORT_TEST_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
+  RESSORT_MODELS_DIR="${PROJECT_SOURCE_DIR}/meshes/models")
 gtest_discover_tests(scene_tests DISCOVERY_TIMEOUT 60)
 
 # The schema test uses Debian's python3 (python3-jsonschema): the python3 first on PATH may be a
@@ -27,6 +29,13 @@ if(ressort_has_jsonschema)
   foreach(scene IN LISTS ressort_shipped_scenes)
     get_filename_component(stem ${scene} NAME_WE)
     add_test(NAME scene_schema.${stem}
+             COMMAND ${RESSORT_SYSTEM_PYTHON} -m jsonschema -i ${scene} ${ressort_schema})
+  endforeach()
+  # The tests' own scenes (tests/meshes/scenes/: the two-body scene) follow the format too.
+  file(GLOB ressort_test_scenes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenes/*.json)
+  foreach(scene IN LISTS ressort_test_scenes)
+    get_filename_component(stem ${scene} NAME_WE)
+    add_test(NAME scene_schema.test.${stem}
              COMMAND ${RESSORT_SYSTEM_PYTHON} -m jsonschema -i ${scene} ${ressort_schema})
   endforeach()
   foreach(scene IN LISTS ressort_extreme_scenes)

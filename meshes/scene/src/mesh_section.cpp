@@ -75,12 +75,14 @@ meshes::PinOptions read_pins(const JsonNode& node) {
 
 }  // namespace
 
-void read_mesh(const JsonNode& root, const JsonNode& mesh, const std::filesystem::path& scene_file,
-               Scene& scene) {
+MeshBody read_mesh(const JsonNode& body, const JsonNode& mesh,
+                   const std::filesystem::path& scene_file, std::string_view holder) {
   for (const char* key : {"particles", "pins", "springs"}) {
-    if (const auto own = root.optional_member(key)) {
-      own->fail("a scene with a \"mesh\" takes its particles, pins and springs from it",
-                "remove it, or use /mesh/pins and /mesh/springs");
+    if (const auto own = body.optional_member(key)) {
+      // The fix names the pointers of this body's mesh section, /bodies/k/mesh/... in a list.
+      own->fail(
+          std::string(holder) + " with a \"mesh\" takes its particles, pins and springs from it",
+          "remove it, or use " + mesh.pointer() + "/pins and " + mesh.pointer() + "/springs");
     }
   }
   mesh.expect_object({"file", "body", "springs", "mass", "thickness", "lattice_resolution",
@@ -166,14 +168,14 @@ void read_mesh(const JsonNode& root, const JsonNode& mesh, const std::filesystem
     fail(scene_file.filename().string(), file.pointer(),
          std::string("cannot load it: ") + e.what());
   }
-  scene.model = network->model;
-  scene.initial.x = network->rest;
-  scene.initial.v.setZero(3, network->rest.cols());
+  MeshBody out;
+  out.initial.x = network->rest;
+  out.initial.v.setZero(3, network->rest.cols());
   if (const auto v = mesh.optional_member("velocity")) {
-    scene.initial.v.colwise() =
-        v->vector3("initial velocity [vx, vy, vz] of every particle in m/s");
+    out.initial.v.colwise() = v->vector3("initial velocity [vx, vy, vz] of every particle in m/s");
   }
-  scene.mesh = std::move(network);
+  out.network = std::move(network);
+  return out;
 }
 
 }  // namespace ressort::scene::detail

@@ -4,18 +4,28 @@
 /// (format: meshes/scene/README.md, "mesh").
 
 #include <filesystem>
+#include <memory>
+#include <string_view>
 
 #include "json_node.hpp"
 #include "ressort/scene/scene.hpp"
 
 namespace ressort::scene::detail {
 
-/// Builds the scene's particles, masses, pins and springs from the "mesh" section `mesh` of
-/// `root`: the file (relative to the folder of `scene_file`) becomes a cloth or a jelly, and
-/// scene.mesh keeps the network's surface for export. A scene with a mesh has no "particles",
-/// "pins" or "springs" of its own. Throws SceneError naming the JSON pointer, with the mesh
-/// library's message for a mesh file or option it cannot use.
-void read_mesh(const JsonNode& root, const JsonNode& mesh, const std::filesystem::path& scene_file,
-               Scene& scene);
+/// The network a "mesh" section becomes and the body's initial state (the mesh's rest shape,
+/// and "velocity" on every particle).
+struct MeshBody {
+  std::shared_ptr<const meshes::Network> network;  ///< never null
+  State initial;                                   ///< x m, v m/s, 3×N
+};
+
+/// Builds a body's particles, masses, pins and springs from its "mesh" section `mesh`: the file
+/// (relative to the folder of `scene_file`) becomes a cloth or a jelly, whose surface the
+/// network keeps for export and contact. `body` is the object holding the section (the scene, or
+/// an element of "bodies", named `holder` in messages: "a scene", "a body"), which then has no
+/// "particles", "pins" or "springs" of its own. Throws SceneError naming the JSON pointer, with
+/// the mesh library's message for a mesh file or option it cannot use.
+MeshBody read_mesh(const JsonNode& body, const JsonNode& mesh,
+                   const std::filesystem::path& scene_file, std::string_view holder);
 
 }  // namespace ressort::scene::detail

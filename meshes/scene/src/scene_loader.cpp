@@ -1,14 +1,13 @@
 #include "ressort/scene/scene_loader.hpp"
 
-#include "ressort/meshes/body_def.hpp"
-
 #include <Eigen/Geometry>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
+#include "body_section.hpp"
 #include "json_file.hpp"
 #include "json_node.hpp"
-#include "mesh_section.hpp"
 #include "overrides.hpp"
 #include "ressort/definition.hpp"
 #include "ressort/integrator.hpp"
@@ -17,8 +16,12 @@ namespace ressort::scene {
 
 namespace {
 
+using detail::BodyForm;
+using detail::BodyRead;
 using detail::Json;
 using detail::JsonNode;
+using detail::read_body;
+using detail::refuse;
 
 /// "explicit-euler, semi-implicit-euler, ...": every name the "integrator" key accepts.
 std::string integrator_names() {
@@ -33,135 +36,6 @@ std::string integrator_names() {
 // > 0, indices in range, pins listed once, μd ≤ μs, ...) is the engine's: check_body,
 // check_collider and check_settings (ressort/definition.hpp), whose paths are this format's
 // JSON pointers. So a rule is written once, and a scene says exactly what World::add_body would.
-
-/// Throws the engine validator's finding as a SceneError: "<file>: <pointer>: <problem> ...".
-void refuse(std::string_view file, const std::string& prefix, const DefinitionIssue& issue) {
-  DefinitionIssue at = issue;
-  at.path = prefix + issue.path;
-  throw SceneError(std::string(file) + ": " + at.message());
-}
-
-/// An integer index as written (whether it names a particle is the validator's question).
-int raw_index(const JsonNode& node, std::string_view fix) {
-  const double d = node.number(fix);
-  if (d != std::floor(d)) node.fail("must be an integer particle index", fix);
-  // Beyond int it cannot name a particle; say so here, where the value is still exact.
-  if (!(std::abs(d) < 2147483647.0)) node.fail("particle index out of range", fix);
-  return static_cast<int>(d);
-}
-
-/// "particles": positions, velocities and masses.
-void read_particles(const JsonNode& root, BodyDef& def) {
-  const JsonNode particles =
-      root.member("particles", "an array of particles {\"position\": [x, y, z], \"mass\": m}");
-  const std::size_t n = particles.expect_array("an array of particles", 1);
-  const auto count = static_cast<Eigen::Index>(n);
-  def.masses.resize(count);
-  def.positions.resize(3, count);
-  def.velocities.setZero(3, count);
-  for (std::size_t i = 0; i < n; ++i) {
-    const JsonNode particle = particles.element(i);
-    const auto col = static_cast<Eigen::Index>(i);
-    particle.expect_object({"position", "velocity", "mass"},
-                           "a particle {\"position\": [x, y, z], \"mass\": m}");
-    def.positions.col(col) =
-        particle.member("position", "position [x, y, z] in m").vector3("position [x, y, z] in m");
-    if (const auto velocity = particle.optional_member("velocity")) {
-      def.velocities.col(col) = velocity->vector3("velocity [vx, vy, vz] in m/s, default 0");
-    }
-    def.masses[col] = particle.member("mass", "mass in kg, > 0").number("mass in kg, > 0");
-  }
-}
-
-/// "pins": indices of particles that never move.
-void read_pins(const JsonNode& root, BodyDef& def) {
-  const auto pins = root.optional_member("pins");
-  if (!pins) return;
-  const std::size_t n = pins->expect_array("an array of the indices of the pinned particles");
-  for (std::size_t k = 0; k < n; ++k) {
-    def.pins.push_back(raw_index(pins->element(k), "index of a pinned particle"));
-  }
-}
-
-/// "springs": Hooke springs with axial damping; rest length defaults to the initial distance
-/// (filled in once the ends are known to be valid: `defaulted` lists those springs).
-void read_springs(const JsonNode& root, BodyDef& def, std::vector<std::size_t>& defaulted) {
-  const auto springs = root.optional_member("springs");
-  if (!springs) return;
-  const std::size_t n =
-      springs->expect_array("an array of springs {\"particles\": [i, j], \"stiffness\": k}");
-  def.springs.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const JsonNode node = springs->element(k);
-    node.expect_object({"particles", "stiffness", "rest_length", "damping"},
-                       "a spring {\"particles\": [i, j], \"stiffness\": k}");
-    constexpr std::string_view ends_fix = "the indices [i, j] of the two particles it joins";
-    const JsonNode ends = node.member("particles", ends_fix);
-    if (ends.expect_array(ends_fix) != 2) {
-      ends.fail("must be an array of 2 particle indices", ends_fix);
-    }
-    Spring spring;
-    spring.i = raw_index(ends.element(0), ends_fix);
-    spring.j = raw_index(ends.element(1), ends_fix);
-    constexpr std::string_view k_fix = "spring stiffness k in N/m, > 0, e.g. 100";
-    spring.stiffness = node.member("stiffness", k_fix).number(k_fix);
-    if (const auto rest = node.optional_member("rest_length")) {
-      spring.rest_length = rest->number(
-          "rest length L0 in m, >= 0; omit it to use the initial "
-          "distance");
-    } else {
-      defaulted.push_back(k);
-    }
-    if (const auto damping = node.optional_member("damping")) {
-      spring.damping = damping->number("axial damping c in N·s/m, >= 0, default 0");
-    }
-    def.springs.push_back(spring);
-  }
-}
-
-/// "forces": each term is built only when its key is present; gravity is the world's.
-void read_forces(const JsonNode& root, BodyDef& def, std::optional<Eigen::Vector3d>& gravity) {
-  const auto forces = root.optional_member("forces");
-  if (!forces) return;
-  forces->expect_object({"gravity", "viscous_drag", "gravitation", "constant"},
-                        "an object of force terms, each optional");
-  if (const auto g = forces->optional_member("gravity")) {
-    constexpr std::string_view fix =
-        "gravity acceleration [gx, gy, gz] in m/s², e.g. [0, -9.81, 0]";
-    g->expect_object({"acceleration"}, fix);
-    gravity = g->member("acceleration", fix).vector3(fix);
-  }
-  if (const auto drag = forces->optional_member("viscous_drag")) {
-    constexpr std::string_view fix =
-        "drag coefficient ν in N·s/m, >= 0: force -ν v on each particle";
-    drag->expect_object({"coefficient"}, fix);
-    def.viscous_drag = drag->member("coefficient", fix).number(fix);
-  }
-  if (const auto gravitation = forces->optional_member("gravitation")) {
-    gravitation->expect_object({"constant", "softening"}, "pairwise gravitation {\"constant\": G}");
-    Gravitation term;
-    if (const auto g = gravitation->optional_member("constant")) {
-      term.constant = g->number("gravitational constant G in N·m²/kg², > 0, default 6.674e-11");
-    }
-    if (const auto eps = gravitation->optional_member("softening")) {
-      term.softening = eps->number("Plummer softening length in m, >= 0, default 0");
-    }
-    def.gravitation = term;
-  }
-  if (const auto constant = forces->optional_member("constant")) {
-    constexpr std::string_view fix =
-        "a constant force {\"particle\": i, \"force\": [fx, fy, fz] in N}";
-    const std::size_t n = constant->expect_array("an array of constant forces");
-    for (std::size_t k = 0; k < n; ++k) {
-      const JsonNode node = constant->element(k);
-      node.expect_object({"particle", "force"}, fix);
-      ConstantForce load;
-      load.particle = raw_index(node.member("particle", fix), fix);
-      load.force = node.member("force", fix).vector3("force [fx, fy, fz] in N");
-      def.constant_forces.push_back(load);
-    }
-  }
-}
 
 /// Degrees to radians: scene files give angles in degrees, as the course does.
 double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
@@ -306,24 +180,143 @@ void read_settings(const JsonNode& root, WorldSettings& settings) {
   }
 }
 
-/// A scene's body definition from a mesh network (its particles, pins and springs).
-BodyDef mesh_body(const Model& model, const State& initial) {
-  BodyDef def;
-  def.positions = initial.x;
-  def.velocities = initial.v;
-  def.masses = model.mass;
-  def.springs = model.springs;
-  for (int i = 0; i < model.size(); ++i)
-    if (model.is_pinned(i)) def.pins.push_back(i);
-  return def;
+/// The shortest decimal that reads back as `value` ("0", "0.1", "1e-05").
+std::string shortest(double value) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+  return std::string(text, end);
+}
+
+/// Scene::model and Scene::initial from the bodies: masses and states one after the other,
+/// pins, springs and constant loads re-based on each body's first particle; the drag (equal for
+/// every body, checked by the caller) and a single body's gravitation as they are.
+void join_bodies(Scene& scene) {
+  if (scene.bodies.size() == 1) {  // exactly what a scene of one body gives
+    scene.model = to_model(scene.bodies[0].def);
+    scene.initial = initial_state(scene.bodies[0].def);
+    return;
+  }
+  const SceneBody& last = scene.bodies.back();
+  const int n = last.first_particle + last.def.size();
+  Model& model = scene.model;
+  model.mass.resize(n);
+  scene.initial.x.resize(3, n);
+  scene.initial.v.resize(3, n);
+  bool any_pin = false;
+  for (const SceneBody& b : scene.bodies) any_pin = any_pin || !b.def.pins.empty();
+  if (any_pin) model.pinned.assign(static_cast<std::size_t>(n), false);
+  for (const SceneBody& b : scene.bodies) {
+    const Model part = to_model(b.def);
+    const State start = initial_state(b.def);
+    const int first = b.first_particle, count = b.def.size();
+    model.mass.segment(first, count) = part.mass;
+    scene.initial.x.middleCols(first, count) = start.x;
+    scene.initial.v.middleCols(first, count) = start.v;
+    for (const int p : b.def.pins) model.pinned[static_cast<std::size_t>(first + p)] = true;
+    for (Spring s : part.springs) {
+      s.i += first;
+      s.j += first;
+      model.springs.push_back(s);
+    }
+    for (ConstantForce f : part.constant_forces) {
+      f.particle += first;
+      model.constant_forces.push_back(f);
+    }
+  }
+  model.viscous_drag = scene.bodies[0].def.viscous_drag;
+}
+
+/// "forces" of a scene with "bodies": the world's gravity only; the other terms are each body's.
+void read_world_forces(const JsonNode& root, std::optional<Eigen::Vector3d>& gravity) {
+  const auto forces = root.optional_member("forces");
+  if (!forces) return;
+  forces->expect_object({"gravity", "viscous_drag", "gravitation", "constant"},
+                        "an object of force terms, each optional");
+  for (const char* key : {"viscous_drag", "gravitation", "constant"}) {
+    if (const auto term = forces->optional_member(key)) {
+      term->fail("is a body's force in a scene with \"bodies\"",
+                 std::string("move it to /bodies/k/forces/") + key + " of the body it acts on");
+    }
+  }
+  if (const auto g = forces->optional_member("gravity")) {
+    constexpr std::string_view fix =
+        "gravity acceleration [gx, gy, gz] in m/s², e.g. [0, -9.81, 0]";
+    g->expect_object({"acceleration"}, fix);
+    gravity = g->member("acceleration", fix).vector3(fix);
+  }
+}
+
+/// "bodies": every body read as a scene of one body is, then joined into the scene's model and
+/// initial state in list order (global numbering: body k's particle i is first_particle + i).
+void read_bodies(const JsonNode& root, const JsonNode& list, const std::filesystem::path& file,
+                 std::string_view file_name, Scene& scene,
+                 std::optional<Eigen::Vector3d>& gravity) {
+  // Either form, not both: a top-level body key beside the list would be silently ignored.
+  for (const char* key : {"particles", "pins", "springs", "mesh", "collision"}) {
+    if (const auto own = root.optional_member(key)) {
+      own->fail("a scene with \"bodies\" describes each body in that list",
+                std::string("move it into a body of /bodies, or remove /bodies; the keys of one "
+                            "body are particles, pins, springs, mesh, forces and collision"));
+    }
+  }
+  read_world_forces(root, gravity);
+  const std::size_t n = list.expect_array(
+      "an array of bodies, each described as a scene of one body is, plus an optional \"name\"", 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const JsonNode node = list.element(k);
+    node.expect_object({"name", "particles", "pins", "springs", "mesh", "forces", "collision"},
+                       "a body: particles, pins and springs, or a mesh; optional name, forces "
+                       "(viscous_drag, gravitation, constant) and collision");
+    // Names tell the bodies apart in every report, so they must differ.
+    const auto given = node.optional_member("name");
+    std::string name = given ? given->string("the body's name, e.g. \"cloth\"; default body<k>")
+                             : "body" + std::to_string(k);
+    for (std::size_t j = 0; j < k; ++j) {
+      if (scene.bodies[j].name == name) {
+        (given ? *given : node)
+            .fail("is the name of /bodies/" + std::to_string(j) + " too",
+                  "give each body its own name");
+      }
+    }
+    // Pairwise gravitation acts between the particles of one network; the scene's joined model
+    // would make it act across bodies, which the world (one network per body) does not.
+    if (n > 1) {
+      if (const auto forces = node.optional_member("forces")) {
+        if (const auto g = forces->optional_member("gravitation")) {
+          g->fail("is not supported in a scene of several bodies",
+                  "pairwise gravitation acts within one network: give the gravitating "
+                  "particles a scene of their own");
+        }
+      }
+    }
+    BodyRead body = read_body(node, BodyForm::element, file, file_name, gravity);
+    // The model has one viscous drag ν for all its particles (Model::viscous_drag).
+    if (k > 0 && body.def.viscous_drag != scene.bodies[0].def.viscous_drag) {
+      // The coefficients as numbers, not JSON (a body without drag has 0, not 0.0).
+      detail::fail(file_name, node.pointer() + "/forces/viscous_drag",
+                   "differs from the drag of /bodies/0, " +
+                       shortest(scene.bodies[0].def.viscous_drag) + " N·s/m, got " +
+                       shortest(body.def.viscous_drag),
+                   nullptr,
+                   "the scene's model has one viscous drag for every particle: give every body "
+                   "the same coefficient, or none");
+    }
+    const int first =
+        k == 0 ? 0 : scene.bodies.back().first_particle + scene.bodies.back().def.size();
+    if (!scene.mesh && body.mesh) scene.mesh = body.mesh;  // the first mesh body's, as before
+    scene.bodies.push_back(
+        SceneBody{std::move(name), std::move(body.def), std::move(body.mesh), first});
+  }
+  join_bodies(scene);
 }
 
 /// The whole scene from a validated-as-we-go document.
 Scene read_scene(const JsonNode& root, const std::filesystem::path& file,
                  std::string_view file_name) {
-  root.expect_object({"$schema", "name", "integrator", "dt", "duration", "frame_rate", "particles",
-                      "pins", "springs", "mesh", "forces", "colliders", "solver", "guard"},
-                     "a scene is an object; see meshes/scene/README.md");
+  root.expect_object(
+      {"$schema", "name", "integrator", "dt", "duration", "frame_rate", "particles", "pins",
+       "springs", "mesh", "forces", "collision", "colliders", "solver", "guard", "bodies"},
+      "a scene is an object; see meshes/scene/README.md");
   Scene scene;
   scene.source = file;
   if (const auto schema = root.optional_member("$schema"))
@@ -357,35 +350,18 @@ Scene read_scene(const JsonNode& root, const std::filesystem::path& file,
             "use a larger dt or a shorter duration");
   }
 
-  // The body: the mesh's network, or the particles, pins and springs of the file; then the
-  // force terms; checked by the engine's validator before anything is built from it.
-  BodyDef def;
-  std::vector<std::size_t> defaulted_rest;
-  if (const auto mesh = root.optional_member("mesh")) {
-    detail::read_mesh(root, *mesh, file, scene);  // particles, pins, springs: the mesh's
-    def = mesh_body(scene.model, scene.initial);
-  } else {
-    read_particles(root, def);
-    read_pins(root, def);
-    read_springs(root, def, defaulted_rest);
-  }
+  // The bodies: the one the top-level keys describe, or each element of "bodies".
   std::optional<Eigen::Vector3d> gravity;
-  read_forces(root, def, gravity);
-  if (const auto bad = check_body(def)) refuse(file_name, "", *bad);
-  for (const std::size_t k : defaulted_rest) {
-    Spring& s = def.springs[k];
-    s.rest_length = (def.positions.col(s.j) - def.positions.col(s.i)).norm();
+  if (const auto list = root.optional_member("bodies")) {
+    read_bodies(root, *list, file, file_name, scene, gravity);
+  } else {
+    BodyRead body = read_body(root, BodyForm::scene, file, file_name, gravity);
+    scene.model = to_model(body.def);
+    scene.initial = initial_state(body.def);
+    scene.mesh = body.mesh;
+    scene.bodies.push_back(SceneBody{scene.name, std::move(body.def), std::move(body.mesh), 0});
   }
-  scene.model = to_model(def);
   scene.model.gravity = gravity;
-  scene.initial = initial_state(def);
-  // The one body: its surface (a mesh's triangles and embedding) for drawing and contact.
-  if (scene.mesh) {
-    const BodyDef surface = meshes::body_def(*scene.mesh);
-    def.triangles = surface.triangles;
-    def.embedding = surface.embedding;
-  }
-  scene.bodies.push_back(SceneBody{scene.name, def, scene.mesh, 0});
 
   read_colliders(root, scene, file_name);
   read_settings(root, scene.settings);

@@ -1,13 +1,18 @@
 #include "ressort/scene/scene_world.hpp"
 
+#include <algorithm>
 #include <cassert>
 
 namespace ressort::scene {
 
+bool bodies_collide(const Scene& scene) {
+  return std::any_of(scene.bodies.begin(), scene.bodies.end(), [](const SceneBody& b) {
+    return b.def.collision.with_bodies || b.def.collision.self;
+  });
+}
+
 bool needs_body_world(const Scene& scene) {
-  if (scene.bodies.size() != 1) return true;
-  const CollisionSettings& c = scene.bodies.front().def.collision;
-  return c.with_bodies || c.self;
+  return scene.bodies.size() != 1 || bodies_collide(scene);
 }
 
 World make_world(const Scene& scene, const WorldSettings& settings) {
@@ -15,6 +20,20 @@ World make_world(const Scene& scene, const WorldSettings& settings) {
   World world(settings, scene.model.gravity);
   for (const Collider& c : scene.model.colliders) world.add_collider(c);
   for (const SceneBody& b : scene.bodies) world.add_body(b.def);
+  return world;
+}
+
+World make_world(const Scene& scene, const WorldSettings& settings, const State& start) {
+  assert(start.x.cols() == scene.model.size() && start.v.cols() == scene.model.size());
+  if (!needs_body_world(scene)) return World(scene.model, start, settings);
+  World world(settings, scene.model.gravity);
+  for (const Collider& c : scene.model.colliders) world.add_collider(c);
+  for (const SceneBody& b : scene.bodies) {
+    BodyDef def = b.def;
+    def.positions = start.x.middleCols(b.first_particle, b.def.size());
+    def.velocities = start.v.middleCols(b.first_particle, b.def.size());
+    world.add_body(def);
+  }
   return world;
 }
 
@@ -52,6 +71,38 @@ void set_scene_state(const Scene& scene, World& world, const State& state) {
     b.step = state.step;
     world.set_state(ids[k], b);
   }
+}
+
+Energy scene_energy(const Scene& scene, const World& world) {
+  if (!needs_body_world(scene)) return world.energy();
+  Energy sum;
+  for (const BodyId id : world.bodies()) {
+    const Energy e = world.energy(id);
+    sum.kinetic += e.kinetic;
+    sum.gravity += e.gravity;
+    sum.gravitation += e.gravitation;
+    sum.elastic += e.elastic;
+    sum.external += e.external;
+  }
+  return sum;
+}
+
+Residual scene_residual(const Scene& scene, const World& world) {
+  if (!needs_body_world(scene)) return world.residual();
+  Residual worst;
+  for (const BodyId id : world.bodies()) {
+    const Residual r = world.residual(id);
+    worst.force = std::max(worst.force, r.force);
+    worst.speed = std::max(worst.speed, r.speed);
+  }
+  return worst;
+}
+
+double scene_omega_max(const Scene& scene, const World& world) {
+  if (!needs_body_world(scene)) return world.omega_max();
+  double omega = 0.0;
+  for (const BodyId id : world.bodies()) omega = std::max(omega, world.omega_max(id));
+  return omega;
 }
 
 }  // namespace ressort::scene
