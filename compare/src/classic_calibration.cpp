@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "ressort/scene/scene_world.hpp"
 #include "ressort/world.hpp"
 
 #include "text.hpp"
@@ -17,21 +18,27 @@ Eigen::Vector3d centre_of_mass(const Model& model, const Eigen::Matrix3Xd& x) {
   return (x * model.mass) / model.mass.sum();
 }
 
-/// ressort's static sag: implicit Euler with a long step, 0.5 s (its fixed point, v = 0, is
-/// exactly F = 0, and a long step damps every mode of a hanging network in a few dozen steps:
-/// the slowest pendulum mode, ω ≈ 3 rad/s, loses half its amplitude per step), run until every
-/// speed is below 1e-9 m/s, at most 2000 steps.
-double ressort_sag(const Model& model, const State& initial, const Eigen::Vector3d& down) {
+/// The settings of ressort's run to rest: implicit Euler with a long step, 0.5 s (its fixed
+/// point, v = 0, is exactly F = 0, and a long step damps every mode of a hanging network in a
+/// few dozen steps: the slowest pendulum mode, ω ≈ 3 rad/s, loses half its amplitude per step).
+WorldSettings settling() {
   WorldSettings settings;
   settings.integrator = Integrator::implicit_euler;
   settings.dt = 0.5;
   settings.solver.tolerance = 1e-12;
-  World world(model, initial, settings);
+  return settings;
+}
+
+/// ressort's static sag: `world` (made with settling()) run until every speed is below 1e-9 m/s,
+/// at most 2000 steps; `state` reads its state in the numbering of `model` and `initial`.
+template <class ReadState>
+double ressort_sag(World& world, ReadState state, const Model& model, const State& initial,
+                   const Eigen::Vector3d& down) {
   for (int n = 0; n < 2000; ++n) {
     if (!world.step().ok()) break;
-    if (n > 10 && world.state().v.colwise().norm().maxCoeff() < 1e-9) break;
+    if (n > 10 && state().v.colwise().norm().maxCoeff() < 1e-9) break;
   }
-  return down.dot(centre_of_mass(model, world.state().x) - centre_of_mass(model, initial.x));
+  return down.dot(centre_of_mass(model, state().x) - centre_of_mass(model, initial.x));
 }
 
 /// The classic world's static sag with calibration factor s: run with kDP = 0.05 per step
@@ -60,8 +67,12 @@ double classic_link_stiffness(double k, double w, double h, double scale) {
   return a / (1.0 + a);
 }
 
-ClassicCalibration calibrate_classic(const Model& model, const State& initial, double h,
-                                     const BulletOptions& options) {
+namespace {
+
+/// calibrate_classic() with ressort's sag measured by `sag(down)`.
+template <class Sag>
+ClassicCalibration calibrate(const Model& model, const State& initial, double h,
+                             const BulletOptions& options, Sag sag) {
   ClassicCalibration c;
   bool pinned = false;
   for (int i = 0; i < model.size(); ++i) pinned = pinned || model.is_pinned(i);
@@ -72,7 +83,7 @@ ClassicCalibration calibrate_classic(const Model& model, const State& initial, d
     return c;
   }
   const Eigen::Vector3d down = model.gravity->normalized();
-  c.target_sag = ressort_sag(model, initial, down);
+  c.target_sag = sag(down);
   c.uncalibrated_sag = classic_sag(model, initial, h, 1.0, options, down);
 
   // Root of log sag(s) − log target on log s, by regula falsi with the Illinois fix (the sag
@@ -140,6 +151,26 @@ ClassicCalibration calibrate_classic(const Model& model, const State& initial, d
                     "per step cannot be that stiff at this resolution and step"
                   : "");
   return c;
+}
+
+}  // namespace
+
+ClassicCalibration calibrate_classic(const Model& model, const State& initial, double h,
+                                     const BulletOptions& options) {
+  return calibrate(model, initial, h, options, [&](const Eigen::Vector3d& down) {
+    World world(model, initial, settling());
+    return ressort_sag(
+        world, [&]() -> const State& { return world.state(); }, model, initial, down);
+  });
+}
+
+ClassicCalibration calibrate_classic(const scene::Scene& scene, double h,
+                                     const BulletOptions& options) {
+  return calibrate(scene.model, scene.initial, h, options, [&](const Eigen::Vector3d& down) {
+    World world = scene::make_world(scene, settling());
+    return ressort_sag(
+        world, [&] { return scene::scene_state(scene, world); }, scene.model, scene.initial, down);
+  });
 }
 
 }  // namespace ressort::compare

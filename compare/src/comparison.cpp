@@ -7,6 +7,7 @@
 
 #include "ressort/compare/failure_monitor.hpp"
 #include "ressort/compare/frame_schedule.hpp"
+#include "ressort/scene/scene_world.hpp"
 #include "ressort/stability.hpp"
 #include "ressort/world.hpp"
 
@@ -70,7 +71,7 @@ Comparison run_comparison(const scene::Scene& scene, const ComparisonOptions& op
   for (const RunSpec& spec : options.runs) {
     if (spec.engine == Engine::bullet && spec.bullet == BulletMode::classic && !c.classic) {
       const Clock::time_point start = Clock::now();
-      c.classic = calibrate_classic(scene.model, scene.initial, c.dt, bullet);
+      c.classic = calibrate_classic(scene, c.dt, bullet);
       bullet.classic_stiffness_scale = c.classic->scale;
       say(detail::format("classic calibration: s = %.4g (%.1f s)", c.classic->scale,
                          seconds_since(start)));
@@ -103,13 +104,17 @@ Comparison run_comparison(const scene::Scene& scene, const ComparisonOptions& op
 
   // The reference: exact where the scene has a closed form, else rk4 refined against the runs.
   const Clock::time_point start = Clock::now();
-  if (const auto exact = analytic_solution(scene.model, scene.initial, scene.duration)) {
+  // Bodies in contact follow no closed form of the joined network.
+  const std::optional<AnalyticSolution> exact =
+      scene::bodies_collide(scene) ? std::nullopt
+                                   : analytic_solution(scene.model, scene.initial, scene.duration);
+  if (exact) {
     c.reference.kind = ReferenceKind::analytic;
     c.reference.description = exact->description;
     c.reference.trajectory = sample_analytic(*exact, scene.model, c.frame_steps, c.dt);
   } else {
     c.reference = rk4_reference(
-        scene.model, scene.initial, scene.settings, c.dt, c.frame_steps, c.norm,
+        scene, scene.settings, c.dt, c.frame_steps, c.norm,
         [&](const Trajectory& candidate) { return smallest_error(c.runs, c.norm, candidate); },
         options.max_reference_refine, options.reference_budget);
   }

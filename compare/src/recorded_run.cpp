@@ -5,6 +5,7 @@
 
 #include "ressort/compare/failure_monitor.hpp"
 #include "ressort/guard.hpp"
+#include "ressort/scene/scene_world.hpp"
 #include "ressort/world.hpp"
 #include "text.hpp"
 
@@ -44,16 +45,25 @@ class Stepper {
   virtual const Model& network() const = 0;
 };
 
-/// ressort's World with its guard off: the FailureMonitor checks both engines alike, outside
-/// the timed step.
+/// ressort's World of the scene (scene::make_world: its bodies and their contacts) with its
+/// guard off: the FailureMonitor checks both engines alike, outside the timed step. States are
+/// observed in the scene's numbering; a world of one body is read in place.
 class RessortStepper final : public Stepper {
  public:
   RessortStepper(const scene::Scene& scene, const RunSpec& spec, double h)
-      : world_(scene.model, scene.initial, unguarded(ressort_settings(scene, spec, h))) {}
+      : scene_(&scene),
+        world_(scene::make_world(scene, unguarded(ressort_settings(scene, spec, h)))),
+        several_(scene::needs_body_world(scene)) {}
   void step() override { world_.step(); }
-  const State& observe() override { return world_.state(); }
-  double energy() const override { return world_.energy().total(); }
-  const Model& network() const override { return world_.model(); }
+  const State& observe() override {
+    if (!several_) return world_.state();
+    observed_ = scene::scene_state(*scene_, world_);
+    return observed_;
+  }
+  double energy() const override { return scene::scene_energy(*scene_, world_).total(); }
+  /// The scene's joined model: bodies exchange no potential energy, so its energy of the
+  /// joined state is the sum of the bodies'.
+  const Model& network() const override { return several_ ? scene_->model : world_.model(); }
   const World& world() const { return world_; }
 
  private:
@@ -61,7 +71,10 @@ class RessortStepper final : public Stepper {
     s.guard.enabled = false;
     return s;
   }
+  const scene::Scene* scene_;
   World world_;
+  bool several_;    ///< a world of the scene's bodies, not the one-body study world
+  State observed_;  ///< the last observe() of a world of several bodies
 };
 
 class BulletStepper final : public Stepper {
@@ -121,7 +134,8 @@ RunResult record_run(const scene::Scene& scene, const RunSpec& spec, double h,
     r.force_evaluations = world.force_evaluations();
     if (r.status != RunStatus::ok) {
       // ressort's guard would have named the stable step: say it too, in its words.
-      r.message += "; " + stability_advice(spec.integrator, world.omega_max(), h);
+      r.message +=
+          "; " + stability_advice(spec.integrator, scene::scene_omega_max(scene, world), h);
     }
     if (spec.integrator == Integrator::implicit_euler) {
       const SolverStats& cg = world.solver_stats();

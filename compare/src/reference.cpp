@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "ressort/energy.hpp"
+#include "ressort/scene/scene_world.hpp"
 #include "ressort/stability.hpp"
 
 #include "text.hpp"
@@ -139,12 +140,21 @@ Trajectory sample_analytic(const AnalyticSolution& solution, const Model& model,
   return tr;
 }
 
-Trajectory rk4_trajectory(const Model& model, const State& initial, const WorldSettings& settings,
-                          double h, std::int64_t refine, const std::vector<std::int64_t>& steps) {
+namespace {
+
+/// The settings of an rk4 reference run: the scene's guard and solver, rk4 at h / refine.
+WorldSettings rk4_settings(const WorldSettings& settings, double h, std::int64_t refine) {
   WorldSettings s = settings;
   s.integrator = Integrator::rk4;
   s.dt = h / static_cast<double>(refine);
-  World world(model, initial, s);
+  return s;
+}
+
+/// Steps `world` with its rk4 and samples it at `steps` × h (refine steps of the world per step
+/// of h), positions and energy read by `sample` (the world's own, or the scene's numbering).
+template <class Sample>
+Trajectory sample_rk4(World& world, std::int64_t refine, const std::vector<std::int64_t>& steps,
+                      double h, Sample sample) {
   Trajectory tr;
   std::int64_t done = 0;
   for (std::int64_t n : steps) {
@@ -155,26 +165,44 @@ Trajectory rk4_trajectory(const Model& model, const State& initial, const WorldS
       }
     }
     tr.t.push_back(static_cast<double>(n) * h);  // the schedule's time (rk4 lands on it)
-    tr.x.push_back(world.state().x);
-    tr.energy.push_back(world.energy().total());
+    sample(tr);
   }
   return tr;
 }
 
-Reference rk4_reference(const Model& model, const State& initial, const WorldSettings& settings,
-                        double h, const std::vector<std::int64_t>& steps, const ErrorNorm& norm,
-                        const std::function<double(const Trajectory&)>& smallest_error,
-                        std::int64_t max_refine, double budget) {
+}  // namespace
+
+Trajectory rk4_trajectory(const Model& model, const State& initial, const WorldSettings& settings,
+                          double h, std::int64_t refine, const std::vector<std::int64_t>& steps) {
+  World world(model, initial, rk4_settings(settings, h, refine));
+  return sample_rk4(world, refine, steps, h, [&](Trajectory& tr) {
+    tr.x.push_back(world.state().x);
+    tr.energy.push_back(world.energy().total());
+  });
+}
+
+Trajectory rk4_trajectory(const scene::Scene& scene, const WorldSettings& settings, double h,
+                          std::int64_t refine, const std::vector<std::int64_t>& steps) {
+  World world = scene::make_world(scene, rk4_settings(settings, h, refine));
+  return sample_rk4(world, refine, steps, h, [&](Trajectory& tr) {
+    tr.x.push_back(scene::scene_state(scene, world).x);
+    tr.energy.push_back(scene::scene_energy(scene, world).total());
+  });
+}
+
+namespace {
+
+/// rk4_reference() with ω_max given and the runs made by `trajectory(refine)`.
+Reference refine_rk4(double omega, const std::function<Trajectory(std::int64_t refine)>& trajectory,
+                     double h, const ErrorNorm& norm,
+                     const std::function<double(const Trajectory&)>& smallest_error,
+                     std::int64_t max_refine, double budget) {
   Reference ref;
   ref.kind = ReferenceKind::rk4;
   // First step: 0.9 of rk4's stable step at the initial ω_max (the halving test below catches
   // a network whose ω_max grows as it deforms), and at least one halving of the run step.
   std::int64_t refine = 2;
   {
-    WorldSettings probe = settings;
-    probe.integrator = Integrator::rk4;
-    const World w(model, initial, probe);
-    const double omega = w.omega_max();
     const std::optional<double> stable = stable_step(Integrator::rk4, omega);
     while (stable && refine < max_refine && h / static_cast<double>(refine) > 0.9 * *stable)
       refine *= 2;
@@ -185,12 +213,12 @@ Reference rk4_reference(const Model& model, const State& initial, const WorldSet
   const auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  Trajectory coarse = rk4_trajectory(model, initial, settings, h, refine, steps);
+  Trajectory coarse = trajectory(refine);
   double last_cost = elapsed();
   bool out_of_time = false;
   for (;;) {
     const double before = elapsed();
-    Trajectory fine = rk4_trajectory(model, initial, settings, h, 2 * refine, steps);
+    Trajectory fine = trajectory(2 * refine);
     last_cost = elapsed() - before;
     double change = 0.0;
     const std::size_t frames = std::min(coarse.x.size(), fine.x.size());
@@ -236,6 +264,39 @@ Reference rk4_reference(const Model& model, const State& initial, const WorldSet
         ref.smallest_error, capped.c_str());
   }
   return ref;
+}
+
+/// The settings of the ω_max probe: the world rk4 would be stepped in.
+WorldSettings probe_settings(const WorldSettings& settings) {
+  WorldSettings probe = settings;
+  probe.integrator = Integrator::rk4;
+  return probe;
+}
+
+}  // namespace
+
+Reference rk4_reference(const Model& model, const State& initial, const WorldSettings& settings,
+                        double h, const std::vector<std::int64_t>& steps, const ErrorNorm& norm,
+                        const std::function<double(const Trajectory&)>& smallest_error,
+                        std::int64_t max_refine, double budget) {
+  const double omega = World(model, initial, probe_settings(settings)).omega_max();
+  return refine_rk4(
+      omega,
+      [&](std::int64_t refine) {
+        return rk4_trajectory(model, initial, settings, h, refine, steps);
+      },
+      h, norm, smallest_error, max_refine, budget);
+}
+
+Reference rk4_reference(const scene::Scene& scene, const WorldSettings& settings, double h,
+                        const std::vector<std::int64_t>& steps, const ErrorNorm& norm,
+                        const std::function<double(const Trajectory&)>& smallest_error,
+                        std::int64_t max_refine, double budget) {
+  const World probe = scene::make_world(scene, probe_settings(settings));
+  const double omega = scene::scene_omega_max(scene, probe);
+  return refine_rk4(
+      omega, [&](std::int64_t refine) { return rk4_trajectory(scene, settings, h, refine, steps); },
+      h, norm, smallest_error, max_refine, budget);
 }
 
 }  // namespace ressort::compare

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "ressort/scene/scene_world.hpp"
 #include "ressort/world.hpp"
 #include "text.hpp"
 
@@ -49,17 +50,23 @@ GrowthProfile profile(const scene::Scene& scene, Integrator integrator, double h
   settings.dt = h;
   settings.guard.enabled = true;
   settings.guard.energy_factor = 0.0;  // judged from the perturbation instead, see stable_at
-  World base(scene.model, scene.initial, settings);
-  World perturbed(scene.model, perturbed_start(scene), settings);
+  World base = scene::make_world(scene, settings);
+  World perturbed = scene::make_world(scene, settings, perturbed_start(scene));
   // The trial's length in steps of the world's own step.
   const double wanted = std::ceil(periods * 2.0 * std::numbers::pi / (omega * base.settings().dt));
   const auto steps = static_cast<std::int64_t>(std::min(wanted, 2e5));
+  // Body by body (read in place, nothing copied per step), in the same order in both worlds.
+  const std::vector<BodyId> base_bodies = base.bodies(), perturbed_bodies = perturbed.bodies();
   GrowthProfile p;
   for (std::int64_t n = 0; n < steps; ++n) {
     if (!base.step().ok() || !perturbed.step().ok()) return p;
-    const double d =
-        std::sqrt((perturbed.state().x - base.state().x).squaredNorm() +
-                  (perturbed.state().v - base.state().v).squaredNorm() / (omega * omega));
+    double squared = 0.0;
+    for (std::size_t k = 0; k < base_bodies.size(); ++k) {
+      const State& a = base.state(base_bodies[k]);
+      const State& b = perturbed.state(perturbed_bodies[k]);
+      squared += (b.x - a.x).squaredNorm() + (b.v - a.v).squaredNorm() / (omega * omega);
+    }
+    const double d = std::sqrt(squared);
     if (10 * n < steps) p.early = std::max(p.early, d);
     if (2 * n >= steps) p.late = std::max(p.late, d);
   }
@@ -139,7 +146,7 @@ StabilityRow StabilityStudy::measure(Integrator integrator) const {
     settings.integrator = integrator;
     settings.dt = h;
     settings.guard = GuardSettings{};
-    World world(scene.model, perturbed_start(scene), settings);
+    World world = scene::make_world(scene, settings, perturbed_start(scene));
     bool ok = true;
     for (int n = 0; n < 100 && ok; ++n) ok = world.step().ok();
     if (ok) {

@@ -15,6 +15,7 @@
 #include "ressort/compare/metrics.hpp"
 #include "ressort/compare/recorded_run.hpp"
 #include "ressort/guard.hpp"
+#include "ressort/scene/scene_world.hpp"
 #include "ressort/stability.hpp"
 #include "text.hpp"
 
@@ -68,16 +69,16 @@ SweepReference rk4_sweep_reference(const scene::Scene& scene, const SweepOptions
   {
     WorldSettings probe = scene.settings;
     probe.integrator = Integrator::rk4;
-    const World w(scene.model, scene.initial, probe);
-    const std::optional<double> stable = stable_step(Integrator::rk4, w.omega_max());
+    const World w = scene::make_world(scene, probe);
+    const std::optional<double> stable =
+        stable_step(Integrator::rk4, scene::scene_omega_max(scene, w));
     while (stable && refine < finest && h / static_cast<double>(refine) > 0.9 * *stable)
       refine *= 2;
   }
-  Trajectory coarse = rk4_trajectory(scene.model, scene.initial, scene.settings, h, refine, frames);
+  Trajectory coarse = rk4_trajectory(scene, scene.settings, h, refine, frames);
   double previous_change = INFINITY;
   for (;;) {
-    Trajectory fine =
-        rk4_trajectory(scene.model, scene.initial, scene.settings, h, 2 * refine, frames);
+    Trajectory fine = rk4_trajectory(scene, scene.settings, h, 2 * refine, frames);
     const bool complete = coarse.failure.empty() && fine.failure.empty();
     double change = 0.0;
     if (complete)
@@ -139,8 +140,7 @@ Outcome run_job(const scene::Scene& scene, const SweepOptions& options, const Sw
     bullet_lock = std::unique_lock<std::mutex>(bullet_mutex());
     // The classic world's stiffness is calibrated for each step (classic_calibration.hpp).
     if (job.spec.bullet == BulletMode::classic)
-      bullet.classic_stiffness_scale =
-          calibrate_classic(scene.model, scene.initial, h, options.bullet).scale;
+      bullet.classic_stiffness_scale = calibrate_classic(scene, h, options.bullet).scale;
   }
   Outcome o;
   o.run = record_run(scene, job.spec, h, steps, bullet);
@@ -315,8 +315,10 @@ Sweep run_sweep(const scene::Scene& scene, const SweepOptions& options) {
 
   // The reference is one more task, first in line: exact, or rk4 refined (as costly as a
   // fine rk4 run, about 4 (halvings + 1) of the cheapest jobs).
+  // Bodies in contact follow no closed form of the joined network.
   const std::optional<AnalyticSolution> exact =
-      analytic_solution(scene.model, scene.initial, scene.duration);
+      scene::bodies_collide(scene) ? std::nullopt
+                                   : analytic_solution(scene.model, scene.initial, scene.duration);
   Trajectory ref;
   const auto compute_reference = [&] {
     if (exact) {

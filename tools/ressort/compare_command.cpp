@@ -12,6 +12,7 @@
 #include "ressort/compare/comparison.hpp"
 #include "ressort/compare/report.hpp"
 #include "ressort/scene/scene_loader.hpp"
+#include "ressort/scene/scene_world.hpp"
 #include "run_command.hpp"
 
 namespace ressort::cli {
@@ -78,6 +79,17 @@ int compare_command(const CompareOptions& options) {
     scene = scene::load_scene(options.scene, overrides);
   } catch (const scene::SceneError& e) {
     return error(exit_bad_input, e.what());
+  }
+  // Bullet's side maps one network without contacts between bodies (compare/src/bullet_*): a
+  // scene of several bodies, or with collisions, is not what it would run.
+  if (!theirs->empty() && scene::needs_body_world(*scene)) {
+    return error(exit_bad_input,
+                 fmt::format("compare: {} has {} bod{}{}: Bullet's runs do not map bodies or the "
+                             "collisions between them yet (use --bullet none to compare ressort's "
+                             "integrators only)",
+                             scene->source.filename().string(), scene->bodies.size(),
+                             scene->bodies.size() == 1 ? "y" : "ies",
+                             scene::bodies_collide(*scene) ? " with collisions" : ""));
   }
   std::string why;
   const std::optional<std::filesystem::path> out_dir =

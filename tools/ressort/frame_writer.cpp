@@ -31,4 +31,22 @@ void FrameWriter::commit() {
   energy_.commit();
 }
 
+std::filesystem::path write_bodies_csv(const std::filesystem::path& dir,
+                                       const std::vector<BodySummary>& bodies) {
+  PartialFile csv(dir / "bodies.csv");
+  csv.write("body,name,first_particle,particles,springs,triangles,mass,kinetic,x,y,z\n");
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const BodySummary& b = bodies[k];
+    // RFC 4180 quoting: a name may hold a comma or a quote.
+    std::string name = "\"";
+    for (const char c : b.name) name += c == '"' ? std::string("\"\"") : std::string(1, c);
+    name += '"';
+    csv.write(fmt::format("{},{},{},{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", k, name,
+                          b.first_particle, b.particles, b.springs, b.triangles, b.mass, b.kinetic,
+                          b.centre.x(), b.centre.y(), b.centre.z()));
+  }
+  csv.commit();
+  return csv.path();
+}
+
 }  // namespace ressort::cli

@@ -1,9 +1,12 @@
 #pragma once
 /// \file
-/// The CSV outputs of a run: trajectory.csv (one row per particle per frame) and energy.csv.
+/// The CSV outputs of a run: trajectory.csv (one row per particle per frame), energy.csv, and
+/// bodies.csv (where each body's particles are in them, and how each body ended).
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "partial_file.hpp"
@@ -35,5 +38,23 @@ class FrameWriter {
   PartialFile energy_;
   std::int64_t frames_ = 0;
 };
+
+/// One body of a scene at the end of a run.
+struct BodySummary {
+  std::string name;        ///< its "name" (the scene's name for a scene of one body)
+  int first_particle = 0;  ///< its particle 0 in trajectory.csv's numbering
+  int particles = 0;       ///< its particles: first_particle … first_particle + particles − 1
+  int springs = 0;         ///< its springs
+  int triangles = 0;       ///< its surface triangles (0 without a surface)
+  double mass = 0.0;       ///< kg
+  double kinetic = 0.0;    ///< kinetic energy Σ ½ m |v|² at the last frame, J
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< centre of mass at the last frame, m
+};
+
+/// Writes DIR/bodies.csv, one row per body in scene order
+/// (`body,name,first_particle,particles,springs,triangles,mass,kinetic,x,y,z`; kg, J, m; the
+/// name quoted), through a .partial file, and returns its path.
+std::filesystem::path write_bodies_csv(const std::filesystem::path& dir,
+                                       const std::vector<BodySummary>& bodies);
 
 }  // namespace ressort::cli

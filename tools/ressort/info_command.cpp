@@ -8,7 +8,10 @@
 #include <iostream>
 #include <numeric>
 #include <optional>
+#include <string>
+#include <vector>
 
+#include "ressort/collision.hpp"
 #include "ressort/integrator.hpp"
 #include "ressort/meshes/load_network.hpp"
 #include "ressort/meshes/mesh_error.hpp"
@@ -49,6 +52,15 @@ BodyKind body_kind(const meshes::Network& network) {
                                      : BodyKind::cloth;
 }
 
+/// One body of a scene file.
+struct BodyFacts {
+  std::string name;
+  std::string kind;  ///< "particles" (its own list), or the kind of its mesh network
+  int first_particle = 0, particles = 0, pinned = 0, springs = 0, triangles = 0;
+  double mass = 0.0;  ///< kg
+  CollisionSettings collision;
+};
+
 /// Everything `info` reports, from a mesh network or a scene.
 struct Facts {
   std::string file;              ///< as given
@@ -67,6 +79,7 @@ struct Facts {
   int triangles = 0, tets = 0, lattice_cells = 0;
   double area = 0.0, volume = 0.0;  ///< m², m³
   OmegaMax omega;                   ///< rad/s
+  std::vector<BodyFacts> bodies;    ///< a scene's bodies (the facts above are their totals)
 };
 
 /// Connected components of the particles through the springs (an unconnected particle is one).
@@ -149,14 +162,57 @@ Facts mesh_facts(const InfoOptions& o) {
   return facts;
 }
 
+BodyFacts body_facts(const scene::SceneBody& b) {
+  BodyFacts f;
+  f.name = b.name;
+  f.kind = b.mesh ? body_kind_name(body_kind(*b.mesh)) : "particles";
+  f.first_particle = b.first_particle;
+  f.particles = b.def.size();
+  f.pinned = static_cast<int>(b.def.pins.size());
+  f.springs = static_cast<int>(b.def.springs.size());
+  f.triangles = static_cast<int>(b.def.triangles.size());
+  f.mass = b.def.masses.size() > 0 ? b.def.masses.sum() : b.def.total_mass;
+  f.collision = b.def.collision;
+  return f;
+}
+
 Facts scene_facts(const InfoOptions& o) {
   const scene::Scene scene = scene::load_scene(o.file);
   Facts facts;
   facts.file = o.file;
   facts.from_scene = true;
   fill_model(facts, scene.model, scene.initial.x, o.iterations);
+  for (const scene::SceneBody& b : scene.bodies) facts.bodies.push_back(body_facts(b));
   if (!scene.mesh) {
     facts.other = facts.total;
+    return facts;
+  }
+  if (scene.bodies.size() > 1) {
+    // Several bodies: the mesh bodies' surfaces together (disjoint, so counts add up); the
+    // import report is one file's, given only when one body comes from a file.
+    int from_files = 0;
+    facts.topology.emplace();
+    meshes::Topology& t = *facts.topology;
+    for (const scene::SceneBody& b : scene.bodies) {
+      if (!b.mesh) continue;
+      const meshes::Network& network = *b.mesh;
+      ++from_files;
+      for (const SpringKind kind : network.kinds) ++facts.kinds[static_cast<int>(kind)];
+      t.vertices += network.topology.vertices;
+      t.edges += network.topology.edges;
+      t.boundary_edges += network.topology.boundary_edges;
+      t.non_manifold_edges += network.topology.non_manifold_edges;
+      t.misoriented_edges += network.topology.misoriented_edges;
+      t.components += network.topology.components;
+      facts.report = network.report;
+      facts.triangles += static_cast<int>(network.triangles.size());
+      facts.tets += network.tets;
+      facts.lattice_cells += network.lattice_cells;
+      facts.area += network.area;
+      facts.volume += network.volume;
+    }
+    if (from_files > 1) facts.report.reset();
+    facts.other = facts.total - facts.kinds[0] - facts.kinds[1] - facts.kinds[2];
     return facts;
   }
   // A scene built from a mesh reports the mesh's kinds, surface and import as well.
@@ -177,6 +233,7 @@ Facts scene_facts(const InfoOptions& o) {
 /// the kind of the scene's mesh.
 std::string body_name(const Facts& f) {
   if (!f.from_scene) return f.mesh ? body_kind_name(*f.mesh) : "";
+  if (f.bodies.size() > 1) return fmt::format("scene, {} bodies", f.bodies.size());
   return f.mesh ? std::string("scene, ") + body_kind_name(*f.mesh) : std::string("scene");
 }
 
@@ -254,14 +311,37 @@ void print_json(const Facts& f) {
                      dt ? json_number(*dt) : "null");
     first = false;
   }
-  s += "}}\n";
+  s += "}";
+  // A scene's bodies last, so that the first "particles", "springs", ... are the totals.
+  if (f.from_scene) {
+    s += ", \"bodies\": [";
+    for (std::size_t k = 0; k < f.bodies.size(); ++k) {
+      const BodyFacts& b = f.bodies[k];
+      const CollisionSettings& c = b.collision;
+      s += fmt::format(
+          "{}{{\"name\": {}, \"kind\": {}, \"first_particle\": {}, \"particles\": {}, "
+          "\"pinned\": {}, \"springs\": {}, \"triangles\": {}, \"mass\": {}, \"collision\": "
+          "{{\"with_bodies\": {}, \"self\": {}, \"thickness\": {}, \"static_friction\": {}, "
+          "\"dynamic_friction\": {}, \"restitution\": {}, \"group\": {}, \"mask\": {}}}}}",
+          k == 0 ? "" : ", ", json_string(b.name), json_string(b.kind), b.first_particle,
+          b.particles, b.pinned, b.springs, b.triangles, json_number(b.mass),
+          c.with_bodies ? "true" : "false", c.self ? "true" : "false", json_number(c.thickness),
+          json_number(c.surface.static_friction), json_number(c.surface.dynamic_friction),
+          json_number(c.surface.restitution), c.group, c.mask);
+    }
+    s += "]";
+  }
+  s += "}\n";
   fmt::print("{}", s);
 }
 
 void print_text(const Facts& f) {
   fmt::print("file         {} ({})\n", f.file, body_name(f));
   fmt::print("particles    {} ({} pinned)\n", f.particles, f.pinned);
-  if (f.from_scene && !f.mesh) {
+  if (f.from_scene && f.bodies.size() > 1) {
+    fmt::print("springs      {} structural, {} shear, {} bending, {} listed, {} total\n",
+               f.kinds[0], f.kinds[1], f.kinds[2], f.other, f.total);
+  } else if (f.from_scene && !f.mesh) {
     fmt::print("springs      {} (the scene's own list)\n", f.total);
   } else {
     fmt::print("springs      {} structural, {} shear, {} bending, {} total\n", f.kinds[0],
@@ -303,6 +383,26 @@ void print_text(const Facts& f) {
     fmt::print(
         "             {:<20} {}\n", integrator_name(i),
         dt ? fmt::format("{:.6g} s", *dt) : "none (grows at every step size without damping)");
+  }
+  // A scene's bodies, in file order: the lines above are their totals.
+  if (f.from_scene) {
+    fmt::print("bodies       {}\n", f.bodies.size());
+    for (std::size_t k = 0; k < f.bodies.size(); ++k) {
+      const BodyFacts& b = f.bodies[k];
+      const CollisionSettings& c = b.collision;
+      fmt::print(
+          "{:<13}{} ({}): particles {} to {} ({}, {} pinned), {} springs, {} surface triangles, "
+          "{:.9g} kg\n",
+          fmt::format("body {}", k), b.name, b.kind, b.first_particle,
+          b.first_particle + b.particles - 1, b.particles, b.pinned, b.springs, b.triangles,
+          b.mass);
+      fmt::print(
+          "             collision: with_bodies {}, self {}, thickness {:g} m, static_friction "
+          "{:g}, "
+          "dynamic_friction {:g}, restitution {:g}, group {}, mask {}\n",
+          c.with_bodies, c.self, c.thickness, c.surface.static_friction, c.surface.dynamic_friction,
+          c.surface.restitution, c.group, c.mask);
+    }
   }
 }
 

@@ -2,16 +2,19 @@
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <optional>
+#include <vector>
 
 #include "frame_writer.hpp"
 #include "output_dir.hpp"
 #include "ressort/integrator.hpp"
 #include "ressort/meshes/frame_export.hpp"
 #include "ressort/scene/scene_loader.hpp"
+#include "ressort/scene/scene_world.hpp"
 #include "ressort/stability.hpp"
 #include "ressort/world.hpp"
 
@@ -34,14 +37,49 @@ struct RunResult {
   std::int64_t frames = 0;                     ///< frames written
   std::optional<double> equilibrium_time;      ///< s, when --until-equilibrium was met
   Residual residual;                           ///< at the end of the run
+  std::vector<BodySummary> bodies;             ///< each body at the end of the run
 };
 
-/// --export-frames: the surface of the scene's mesh, one file per output frame.
+/// The surfaces of a scene's mesh bodies as one mesh: their vertices one body after the other,
+/// each body's triangles shifted by the vertices before it (a scene of one mesh body: its own).
+struct SceneSurface {
+  std::vector<const scene::SceneBody*> bodies;  ///< the bodies with a mesh, in scene order
+  std::vector<std::array<int, 3>> triangles;    ///< over the joined surface vertices
+  int vertices = 0;
+
+  explicit SceneSurface(const scene::Scene& scene) {
+    for (const scene::SceneBody& b : scene.bodies) {
+      if (!b.mesh) continue;
+      bodies.push_back(&b);
+      for (std::array<int, 3> t : b.mesh->triangles) {
+        for (int& v : t) v += vertices;
+        triangles.push_back(t);
+      }
+      vertices += static_cast<int>(b.mesh->embedding.rows());
+    }
+  }
+  /// The surface vertices at the particle positions x (m, scene numbering), 3×vertices.
+  Eigen::Matrix3Xd positions(const Eigen::Matrix3Xd& x) const {
+    if (bodies.size() == 1 && bodies.front()->def.size() == x.cols())
+      return bodies.front()->mesh->surface_positions(x);  // the scene's one body
+    Eigen::Matrix3Xd out(3, vertices);
+    Eigen::Index at = 0;
+    for (const scene::SceneBody* b : bodies) {
+      const Eigen::Matrix3Xd s =
+          b->mesh->surface_positions(x.middleCols(b->first_particle, b->def.size()));
+      out.middleCols(at, s.cols()) = s;
+      at += s.cols();
+    }
+    return out;
+  }
+};
+
+/// --export-frames: the surfaces of the scene's mesh bodies, one file per output frame.
 struct MeshFrames {
-  const meshes::Network& mesh;
+  SceneSurface surface;
   meshes::FrameExporter exporter;
   std::filesystem::path pattern;  ///< for the summary: DIR/<stem>_*.<ext>
-  void write(const State& state) { exporter.write(mesh.surface_positions(state.x)); }
+  void write(const State& state) { exporter.write(surface.positions(state.x)); }
 };
 
 /// g of the equilibrium criterion, m/s²: the scene's gravity, or standard gravity without one.
@@ -50,16 +88,42 @@ double reference_gravity(const Model& model) {
 }
 
 /// Static equilibrium (course: "équilibre"): every free particle's speed below tol·g·(1 s) and
-/// its net force, support reactions included, below tol·m·g. The speed test is a pass over the
-/// velocities; only when it holds is the force residual (one force evaluation) computed.
-bool at_equilibrium(const World& world, double tol) {
-  const Model& model = world.model();
-  const double limit = tol * reference_gravity(model);
-  for (int i = 0; i < model.size(); ++i) {
-    if (!model.is_pinned(i) && world.state().v.col(i).norm() >= limit) return false;
+/// its net force, support reactions included, below tol·m·g, in every body. The speed test is a
+/// pass over the velocities; only when it holds is the force residual (one force evaluation per
+/// body) computed.
+bool at_equilibrium(const scene::Scene& scene, const World& world, double tol) {
+  for (const BodyId id : world.bodies()) {
+    const Model& model = world.model(id);
+    const Eigen::Matrix3Xd& v = world.state(id).v;
+    const double limit = tol * reference_gravity(model);
+    for (int i = 0; i < model.size(); ++i) {
+      if (!model.is_pinned(i) && v.col(i).norm() >= limit) return false;
+    }
   }
-  const Residual r = world.residual();
+  const Residual r = scene::scene_residual(scene, world);
   return r.force < tol && r.speed < tol;
+}
+
+/// Each body's place in the outputs and its last state.
+std::vector<BodySummary> body_summaries(const scene::Scene& scene, const World& world) {
+  const State state = scene::scene_state(scene, world);
+  std::vector<BodySummary> out;
+  for (const scene::SceneBody& b : scene.bodies) {
+    BodySummary s;
+    s.name = b.name;
+    s.first_particle = b.first_particle;
+    s.particles = b.def.size();
+    s.springs = static_cast<int>(b.def.springs.size());
+    s.triangles = static_cast<int>(b.def.triangles.size());
+    const auto m = scene.model.mass.segment(b.first_particle, s.particles);
+    const auto x = state.x.middleCols(b.first_particle, s.particles);
+    const auto v = state.v.middleCols(b.first_particle, s.particles);
+    s.mass = m.sum();
+    s.kinetic = 0.5 * v.colwise().squaredNorm().dot(m.transpose());
+    s.centre = x * m / s.mass;
+    out.push_back(std::move(s));
+  }
+  return out;
 }
 
 /// Steps a run of `scene` takes in `world`: round(duration / h) with the world's step h. Once
@@ -74,31 +138,35 @@ std::int64_t planned_steps(const scene::Scene& scene, const World& world) {
 /// times fall in one step and that step is written once; the frame column counts the frames
 /// written. Stops at the first refused step.
 RunResult simulate(const scene::Scene& scene, World& world, const std::filesystem::path& out,
-                   std::optional<double> equilibrium_tolerance, MeshFrames* mesh_frames) {
+                   const std::optional<double>& equilibrium_tolerance, MeshFrames* mesh_frames) {
   std::filesystem::create_directories(out);
   FrameWriter writer(out);
   // Every CSV frame is also a mesh frame (the same times).
+  // Frames in the scene's numbering: every body's particles one after the other.
   const auto write = [&] {
-    writer.write(world.state(), world.energy());
-    if (mesh_frames != nullptr) mesh_frames->write(world.state());
+    const State state = scene::scene_state(scene, world);
+    writer.write(state, scene::scene_energy(scene, world));
+    if (mesh_frames != nullptr) mesh_frames->write(state);
   };
   RunResult result;
-  result.initial_energy = world.energy().total();
+  result.initial_energy = scene::scene_energy(scene, world).total();
 
   // The largest k whose frame time k / frame_rate has been reached at time t.
   const double tolerance = 1e-9 * world.settings().dt;
   const auto frame_index = [&](double t) { return std::floor((t + tolerance) * scene.frame_rate); };
-  double last_frame = frame_index(world.state().t);
+  double last_frame = frame_index(world.time());
   write();
   const std::int64_t steps = planned_steps(scene, world);
+  // Read once: GCC 12 sees the optional's value as maybe uninitialized inside the inlined test.
+  const double tol = equilibrium_tolerance.value_or(0.0);
   // The clock runs only around the stepping, between frames, not around the CSV formatting.
   auto start = std::chrono::steady_clock::now();
   for (std::int64_t n = 0; n < steps; ++n) {
     if (!world.step().ok()) break;
     ++result.steps;
-    const double frame = frame_index(world.state().t);
-    const bool rested = equilibrium_tolerance && at_equilibrium(world, *equilibrium_tolerance);
-    if (rested) result.equilibrium_time = world.state().t;
+    const double frame = frame_index(world.time());
+    const bool rested = equilibrium_tolerance.has_value() && at_equilibrium(scene, world, tol);
+    if (rested) result.equilibrium_time = world.time();
     if (frame > last_frame || rested) {
       result.wall_seconds +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -113,8 +181,10 @@ RunResult simulate(const scene::Scene& scene, World& world, const std::filesyste
 
   // Also after a blow-up: the frames before it are good (the world keeps its last good state).
   writer.commit();
-  result.residual = world.residual();
+  result.residual = scene::scene_residual(scene, world);
+  result.bodies = body_summaries(scene, world);
   result.outputs = writer.paths();
+  result.outputs.push_back(write_bodies_csv(out, result.bodies));
   if (mesh_frames != nullptr) result.outputs.push_back(mesh_frames->pattern);
   result.frames = writer.frames();
   return result;
@@ -122,12 +192,12 @@ RunResult simulate(const scene::Scene& scene, World& world, const std::filesyste
 
 /// The summary on stdout.
 void print_summary(const scene::Scene& scene, const World& world, const RunResult& result,
-                   std::optional<double> tolerance) {
+                   const std::optional<double>& tolerance) {
   const WorldSettings& settings = world.settings();
   fmt::print("scene       {} ({})\n", scene.name, scene.source.string());
   fmt::print("integrator  {}, dt = {:g} s\n", integrator_name(settings.integrator), settings.dt);
   fmt::print("steps       {} of {}, t = 0 to {:g} s, {} frames\n", result.steps,
-             planned_steps(scene, world), world.state().t, result.frames);
+             planned_steps(scene, world), world.time(), result.frames);
   fmt::print(
       "wall time   {:.3f} ms stepping ({:.3g} us/step)\n", 1e3 * result.wall_seconds,
       result.steps > 0 ? 1e6 * result.wall_seconds / static_cast<double>(result.steps) : 0.0);
@@ -137,7 +207,16 @@ void print_summary(const scene::Scene& scene, const World& world, const RunResul
                cg.solves, cg.unconverged);
   }
   fmt::print("energy      {:.9g} J initial, {:.9g} J final\n", result.initial_energy,
-             world.energy().total());
+             scene::scene_energy(scene, world).total());
+  // Per body: where its particles are in trajectory.csv, and how it ended.
+  for (std::size_t k = 0; k < result.bodies.size(); ++k) {
+    const BodySummary& b = result.bodies[k];
+    fmt::print(
+        "{:<12}{}: particles {} to {}, {:.9g} kg, final kinetic {:.6g} J, centre of mass [{:.6g}, "
+        "{:.6g}, {:.6g}] m\n",
+        fmt::format("body {}", k), b.name, b.first_particle, b.first_particle + b.particles - 1,
+        b.mass, b.kinetic, b.centre.x(), b.centre.y(), b.centre.z());
+  }
   if (tolerance) {
     if (result.equilibrium_time) {
       fmt::print("equilibrium reached at t = {:g} s (tolerance {:g})\n", *result.equilibrium_time,
@@ -146,7 +225,7 @@ void print_summary(const scene::Scene& scene, const World& world, const RunResul
       fmt::print(
           "equilibrium not reached by t = {:g} s (tolerance {:g}: largest net force {:.3g} m g, "
           "largest speed {:.3g} g·1s)\n",
-          world.state().t, *tolerance, result.residual.force, result.residual.speed);
+          world.time(), *tolerance, result.residual.force, result.residual.speed);
     }
   }
   for (std::size_t k = 0; k < result.outputs.size(); ++k) {
@@ -155,17 +234,18 @@ void print_summary(const scene::Scene& scene, const World& world, const RunResul
 }
 
 /// Warns on stderr, before the run starts, when dt exceeds the stable step predicted for the
-/// chosen integrator from ω_max (engine/README.md §6). The run still goes ahead: the guard stops
-/// it if it does blow up.
-void warn_if_unstable(const World& world) {
+/// chosen integrator from ω_max (engine/README.md §6; the largest of the bodies'). The run still
+/// goes ahead: the guard stops it if it does blow up.
+void warn_if_unstable(const scene::Scene& scene, const World& world) {
   const WorldSettings& s = world.settings();
-  if (world.model().springs.empty() && !world.model().gravitation) return;
-  const std::optional<double> limit = stable_step(s.integrator, world.omega_max());
+  if (scene.model.springs.empty() && !scene.model.gravitation) return;
+  const double omega = scene::scene_omega_max(scene, world);
+  const std::optional<double> limit = stable_step(s.integrator, omega);
   if (!limit || std::isinf(*limit) || s.dt <= *limit) return;
   std::cerr << fmt::format(
       "ressort: warning: dt = {:g} s exceeds the largest stable step of {}, {:.6g} s (omega_max = "
       "{:.6g} rad/s); use dt < {:.3g} s or --integrator implicit-euler\n",
-      s.dt, integrator_name(s.integrator), *limit, world.omega_max(), 0.9 * *limit);
+      s.dt, integrator_name(s.integrator), *limit, omega, 0.9 * *limit);
 }
 
 }  // namespace
@@ -261,14 +341,14 @@ int run_command(const RunOptions& options) {
   }
   std::optional<World> world;
   try {
-    world.emplace(scene->model, scene->initial, scene->settings);
+    world.emplace(scene::make_world(*scene, scene->settings));
   } catch (const std::exception& e) {
     // The loader validates what the engine needs; this is a second line of defence.
     return error(exit_bad_input,
                  fmt::format("{}: {}", scene->source.filename().string(), e.what()));
   }
 
-  warn_if_unstable(*world);
+  warn_if_unstable(*scene, *world);
   const std::optional<double> tolerance =
       options.until_equilibrium ? std::optional<double>(options.tolerance) : std::nullopt;
   RunResult result;
@@ -278,9 +358,11 @@ int run_command(const RunOptions& options) {
       const meshes::ExportFormat format = *meshes::export_format_from_name(options.export_format);
       const std::string stem = scene->source.stem().string();
       std::filesystem::create_directories(frames_dir);
-      mesh_frames.emplace(MeshFrames{
-          *scene->mesh, meshes::FrameExporter(frames_dir, stem, format, scene->mesh->triangles),
-          frames_dir / (stem + "_*" + std::string(meshes::export_extension(format)))});
+      SceneSurface surface(*scene);
+      meshes::FrameExporter exporter(frames_dir, stem, format, surface.triangles);
+      mesh_frames.emplace(
+          MeshFrames{std::move(surface), std::move(exporter),
+                     frames_dir / (stem + "_*" + std::string(meshes::export_extension(format)))});
     }
     result = simulate(*scene, *world, out, tolerance, mesh_frames ? &*mesh_frames : nullptr);
   } catch (const std::exception& e) {

@@ -15,6 +15,7 @@
 #include "ressort/compare/sweep.hpp"
 #include "ressort/compare/sweep_report.hpp"
 #include "ressort/scene/scene_loader.hpp"
+#include "ressort/scene/scene_world.hpp"
 #include "run_command.hpp"
 
 namespace ressort::cli {
@@ -231,6 +232,16 @@ int sweep_command(const SweepCommandOptions& options) {
     scene = scene::load_scene(options.scene, options.sets);
   } catch (const scene::SceneError& e) {
     return error(exit_bad_input, e.what());
+  }
+  // Bullet's side maps one network without contacts between bodies (compare/src/bullet_*).
+  if (options.bullet && scene::needs_body_world(*scene)) {
+    return error(exit_bad_input,
+                 fmt::format("sweep: {} has {} bod{}{}: Bullet's runs do not map bodies or the "
+                             "collisions between them yet (leave out --bullet to sweep ressort's "
+                             "integrators only)",
+                             scene->source.filename().string(), scene->bodies.size(),
+                             scene->bodies.size() == 1 ? "y" : "ies",
+                             scene::bodies_collide(*scene) ? " with collisions" : ""));
   }
   settings.dt_max = scene->settings.dt;
   if (!options.dt_max.empty()) {

@@ -15,6 +15,7 @@
 
 #include "ressort/compare/bullet_network.hpp"
 #include "ressort/model.hpp"
+#include "ressort/scene/scene.hpp"
 #include "ressort/state.hpp"
 
 namespace ressort::compare {
@@ -40,6 +41,12 @@ struct ClassicCalibration {
 /// regula falsi on log s (to 0.1%). Only scenes with gravity, springs and at least one pinned
 /// particle have a static sag; others keep s = 1 and say so.
 ClassicCalibration calibrate_classic(const Model& model, const State& initial, double h,
+                                     const BulletOptions& options = {});
+
+/// The same for a scene: ressort's sag in the scene's world (scene::make_world: its bodies and
+/// their contacts), the classic world's on scene.model and scene.initial; for a scene of one body
+/// without collisions, the overload above on those, bit for bit.
+ClassicCalibration calibrate_classic(const scene::Scene& scene, double h,
                                      const BulletOptions& options = {});
 
 }  // namespace ressort::compare

@@ -12,6 +12,7 @@
 
 #include "ressort/compare/metrics.hpp"
 #include "ressort/model.hpp"
+#include "ressort/scene/scene.hpp"
 #include "ressort/state.hpp"
 #include "ressort/world.hpp"
 
@@ -52,6 +53,12 @@ Trajectory sample_analytic(const AnalyticSolution& solution, const Model& model,
 Trajectory rk4_trajectory(const Model& model, const State& initial, const WorldSettings& settings,
                           double h, std::int64_t refine, const std::vector<std::int64_t>& steps);
 
+/// The same for a scene, in its world (scene::make_world: its bodies and their contacts),
+/// sampled in the scene's numbering; for a scene of one body without collisions, the Model
+/// overload on scene.model and scene.initial, bit for bit.
+Trajectory rk4_trajectory(const scene::Scene& scene, const WorldSettings& settings, double h,
+                          std::int64_t refine, const std::vector<std::int64_t>& steps);
+
 /// What a reference is.
 enum class ReferenceKind {
   analytic,  ///< the scene's closed-form solution
@@ -84,6 +91,12 @@ struct Reference {
 /// description then says the reference did not converge.
 Reference rk4_reference(const Model& model, const State& initial, const WorldSettings& settings,
                         double h, const std::vector<std::int64_t>& steps, const ErrorNorm& norm,
+                        const std::function<double(const Trajectory&)>& smallest_error,
+                        std::int64_t max_refine = 256, double budget = 30.0);
+
+/// The same for a scene, in its world (scene::make_world), ω_max the largest of its bodies'.
+Reference rk4_reference(const scene::Scene& scene, const WorldSettings& settings, double h,
+                        const std::vector<std::int64_t>& steps, const ErrorNorm& norm,
                         const std::function<double(const Trajectory&)>& smallest_error,
                         std::int64_t max_refine = 256, double budget = 30.0);
 
