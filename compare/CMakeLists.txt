@@ -38,6 +38,8 @@ add_library(ressort_compare
   src/output_file.cpp
   src/machine.cpp
   src/intersections.cpp
+  src/bullet_bodies.cpp
+  src/bullet_bodies_plan.cpp
 )
 add_library(ressort::compare ALIAS ressort_compare)
 set_target_properties(ressort_compare PROPERTIES EXPORT_NAME compare OUTPUT_NAME ressort_compare)

@@ -2,6 +2,7 @@
 // Private to ressort::compare: the Bullet worlds behind BulletNetwork. Only files in src/ include
 // Bullet's headers (as SYSTEM headers, through the imported pkg-config target).
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -9,7 +10,7 @@
 
 namespace ressort::compare::detail {
 
-/// One Bullet world holding one soft body.
+/// One Bullet world holding the soft bodies of BulletMapping::bodies.
 class BulletBackend {
  public:
   virtual ~BulletBackend() = default;
@@ -19,6 +20,8 @@ class BulletBackend {
   virtual void read(Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& v) const = 0;
   /// Rest length m_rl of every link, m, in the scene's spring order.
   virtual std::vector<double> rest_lengths() const = 0;
+  /// Node–face contacts between or within soft bodies that Bullet found in the last step.
+  virtual std::int64_t body_contacts() const = 0;
 };
 
 /// The deformable world (btDeformableMultiBodyDynamicsWorld), implicit or explicit.

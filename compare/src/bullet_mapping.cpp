@@ -6,6 +6,7 @@
 #include <utility>
 #include <variant>
 
+#include "bullet_bodies_plan.hpp"
 #include "text.hpp"
 
 namespace ressort::compare {
@@ -241,6 +242,28 @@ BulletMapping plan_bullet_mapping(const Model& model, const State& initial, doub
         "kLST, not forces in N/m; k is mapped to kLST and calibrated (see the calibration line), "
         "so this run is qualitative");
   }
+  // One soft body with every node and link, no faces and no contact but with the colliders.
+  BulletBodyPlan all;
+  all.name = "network";
+  all.size = model.size();
+  all.springs.resize(model.springs.size());
+  for (std::size_t k = 0; k < model.springs.size(); ++k) all.springs[k] = static_cast<int>(k);
+  all.margin = m.collision_margin;
+  m.bodies.push_back(std::move(all));
+  return m;
+}
+
+BulletMapping plan_bullet_mapping(const scene::Scene& scene, double h, BulletMode mode) {
+  BulletMapping m = plan_bullet_mapping(scene.model, scene.initial, h, mode);
+  if (scene.bodies.empty()) return m;
+  if (scene.bodies.size() == 1) {
+    const CollisionSettings& c = scene.bodies.front().def.collision;
+    if (!c.with_bodies && !c.self) {
+      m.bodies.front().name = scene.bodies.front().name;
+      return m;  // the network's plan: bit for bit the network's run
+    }
+  }
+  detail::plan_bodies(scene, m);
   return m;
 }
 

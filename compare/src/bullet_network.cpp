@@ -11,9 +11,19 @@ struct BulletNetwork::Impl {
 BulletNetwork::BulletNetwork(const Model& model, const State& initial, double h, BulletMode mode,
                              const BulletOptions& options)
     : mapping_(plan_bullet_mapping(model, initial, h, mode)), h_(h), impl_(new Impl) {
-  impl_->backend = mode == BulletMode::classic
-                       ? detail::make_classic_backend(model, initial, h, mapping_, options)
-                       : detail::make_deformable_backend(model, initial, h, mapping_, options);
+  build(model, initial, options);
+}
+
+BulletNetwork::BulletNetwork(const scene::Scene& scene, double h, BulletMode mode,
+                             const BulletOptions& options)
+    : mapping_(plan_bullet_mapping(scene, h, mode)), h_(h), impl_(new Impl) {
+  build(scene.model, scene.initial, options);
+}
+
+void BulletNetwork::build(const Model& model, const State& initial, const BulletOptions& options) {
+  impl_->backend = mapping_.mode == BulletMode::classic
+                       ? detail::make_classic_backend(model, initial, h_, mapping_, options)
+                       : detail::make_deformable_backend(model, initial, h_, mapping_, options);
   // The network Bullet steps, for the energy: the scene's masses and gravity, Bullet's links
   // with the k and c they were given and the rest lengths Bullet holds.
   link_model_.mass = model.mass;
@@ -53,5 +63,7 @@ Energy BulletNetwork::energy() const { return compute_energy(link_model_, state_
 std::vector<double> BulletNetwork::bullet_rest_lengths() const {
   return impl_->backend->rest_lengths();
 }
+
+std::int64_t BulletNetwork::body_contacts() const { return impl_->backend->body_contacts(); }
 
 }  // namespace ressort::compare

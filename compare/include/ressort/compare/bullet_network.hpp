@@ -2,8 +2,11 @@
 /// \file
 /// The same particle/spring network in Bullet 3.24's float64 build: same particles, masses,
 /// pins, springs (rest lengths, k, c), gravity and colliders, as planned by
-/// plan_bullet_mapping(). Bullet stays behind this interface: no Bullet header is included.
+/// plan_bullet_mapping(); a scene of several bodies as one soft body per body, with their
+/// contacts (compare/README.md §15). Bullet stays behind this interface: no Bullet header is
+/// included.
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -11,6 +14,7 @@
 #include "ressort/compare/bullet_mode.hpp"
 #include "ressort/energy.hpp"
 #include "ressort/model.hpp"
+#include "ressort/scene/scene.hpp"
 #include "ressort/state.hpp"
 
 namespace ressort::compare {
@@ -32,8 +36,15 @@ struct BulletOptions {
 /// One network in one Bullet world, stepped with a fixed h by stepSimulation(h, 0).
 class BulletNetwork {
  public:
-  /// Builds the network of `model` at `initial` (x, v: 3×N) in `mode`, for steps of h (s).
+  /// Builds the network of `model` at `initial` (x, v: 3×N) in `mode`, for steps of h (s), as
+  /// one soft body without contact between its parts.
   BulletNetwork(const Model& model, const State& initial, double h, BulletMode mode,
+                const BulletOptions& options = {});
+  /// Builds `scene` (scene.model at scene.initial) in `mode`, for steps of h (s): one soft body
+  /// per scene body, nodes in the scene's numbering, with the contacts between bodies and
+  /// within a body that their collision settings ask for, as plan_bullet_mapping(scene, …)
+  /// plans. A scene of one body without contact is built exactly as its network, bit for bit.
+  BulletNetwork(const scene::Scene& scene, double h, BulletMode mode,
                 const BulletOptions& options = {});
   ~BulletNetwork();
   BulletNetwork(const BulletNetwork&) = delete;
@@ -60,6 +71,11 @@ class BulletNetwork {
   /// Re-reads the links' rest lengths m_rl from Bullet (to check they were not reset).
   std::vector<double> bullet_rest_lengths() const;
 
+  /// Node–face contacts between bodies and within a body that Bullet found in the last step
+  /// (the deformable world's m_faceNodeContacts, the classic world's m_scontacts, summed over
+  /// the soft bodies): 0 when nothing touches, or when contact is off.
+  std::int64_t body_contacts() const;
+
   /// The plan this network was built from.
   const BulletMapping& mapping() const { return mapping_; }
   /// The mode.
@@ -68,6 +84,8 @@ class BulletNetwork {
   double dt() const { return h_; }
 
  private:
+  void build(const Model& model, const State& initial, const BulletOptions& options);
+
   BulletMapping mapping_;
   Model link_model_;  // masses and gravity of the scene, Bullet's links as springs (energy)
   double h_;
