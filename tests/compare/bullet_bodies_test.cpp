@@ -222,6 +222,7 @@ TEST(BulletBodies, FrictionIsCombinedByTheGeometricMean) {
 struct Stack {
   double upper_centre = 0.0;   ///< the upper cube's mean height at the end, m
   double lower_top = 0.0;      ///< the lower cube's highest node at the end, m
+  double shift = 0.0;          ///< horizontal distance between the cubes' centres at the end, m
   std::int64_t max_pairs = 0;  ///< most intersecting triangle pairs at a checked step
   std::int64_t contacts = 0;   ///< most body contacts Bullet found in one step
 };
@@ -249,27 +250,37 @@ Stack drop_cube_on_cube(BulletMode mode, bool contact) {
   const int n = lower.size();
   r.lower_top = net.state().x.row(1).head(n).maxCoeff();
   r.upper_centre = net.state().x.row(1).tail(n).mean();
+  const Vector3d d =
+      net.state().x.rightCols(n).rowwise().mean() - net.state().x.leftCols(n).rowwise().mean();
+  r.shift = std::hypot(d.x(), d.z());
   return r;
 }
 
 // Two bodies collide in the deformable world: with VF_DD on both, the dropped cube comes to rest
-// on the lower one (its centre about half its side above the lower's top); with contact off it
-// falls through to the floor. Measured (h = 0.5 ms, 1 s): see the printed line and
+// on the lower one (its centre about half its side plus the two half-thicknesses above the
+// lower's top) without a pair of their triangles intersecting at any checked step; with contact
+// off it falls through to the floor. The classic world (VF_SS, position corrections, links of an
+// uncalibrated kLST, so a mushy cube) has the contact too, but throws the upper cube off the
+// lower one (0.65 m aside after 1 s). Measured (h = 0.5 ms, 1 s): the printed lines,
 // compare/README.md §15.
 TEST(BulletBodies, ACubeDroppedOnACubeStaysAboveItOnlyWithContact) {
-  for (BulletMode mode : {BulletMode::deformable_implicit, BulletMode::deformable_explicit}) {
+  for (BulletMode mode : all_bullet_modes()) {
     const Stack on = drop_cube_on_cube(mode, true), off = drop_cube_on_cube(mode, false);
     std::printf(
-        "[ measured ] %s: contact on: upper centre %.4f m, lower top %.4f m, %lld contacts, "
-        "%lld intersecting pairs at most; off: upper centre %.4f m, %lld pairs at most\n",
-        std::string(bullet_mode_name(mode)).c_str(), on.upper_centre, on.lower_top,
+        "[ measured ] %s: contact on: upper centre %.4f m (%.4f m aside), lower top %.4f m, "
+        "%lld contacts, %lld intersecting pairs at most; off: upper centre %.4f m, %lld pairs at "
+        "most\n",
+        std::string(bullet_mode_name(mode)).c_str(), on.upper_centre, on.shift, on.lower_top,
         static_cast<long long>(on.contacts), static_cast<long long>(on.max_pairs), off.upper_centre,
         static_cast<long long>(off.max_pairs));
     EXPECT_GT(on.contacts, 0) << bullet_mode_name(mode);
-    EXPECT_GT(on.upper_centre, on.lower_top + 0.05) << bullet_mode_name(mode);
+    EXPECT_EQ(on.max_pairs, 0) << bullet_mode_name(mode);
     EXPECT_EQ(off.contacts, 0);
     EXPECT_LT(off.upper_centre, 0.15) << bullet_mode_name(mode);  // through, onto the floor
     EXPECT_GT(off.max_pairs, 0);
+    if (mode == BulletMode::classic) continue;
+    EXPECT_GT(on.upper_centre, on.lower_top + 0.1) << bullet_mode_name(mode);
+    EXPECT_LT(on.upper_centre, on.lower_top + 0.11) << bullet_mode_name(mode);
   }
 }
 
