@@ -293,11 +293,11 @@ struct Fold {
 };
 
 /// A 24×24 cloth of 1 m (0.1 kg, k = 500 N/m, thickness 5 mm, μ = 0.6) dropped 2 cm onto a rod
-/// of radius 1 cm along z (a capsule, μ = 0.6) with a column of nodes over it, its half at
-/// x < 0 thrown at 1 m/s towards the other so that the halves meet under the rod; 0.6 s in the
-/// deformable explicit world at h = 0.2 ms (stable for this cloth; the implicit world blows up
-/// when the cloth lands on the rod, with or without contact between bodies, compare/README.md
-/// §15), with self-collision on or off; the cloth's triangles are checked every 5 steps.
+/// of radius 1 cm along z (a capsule, μ = 0.6) with a column of nodes over it: its halves fall on
+/// both sides and swing into each other under the rod. 0.6 s in the deformable explicit world at
+/// h = 0.2 ms (stable for this cloth; the implicit world blows up when the cloth lands on the rod,
+/// with or without contact between bodies, compare/README.md §15), with self-collision on or
+/// off; the cloth's triangles are checked every 5 steps.
 Fold drape_over_rod(bool self) {
   const Collider rod{Capsule{Vector3d(0, 0.5, -0.8), Vector3d(0, 0.5, 0.8), 0.01},
                      Surface{0.6, 0.6, 0.0}, Vector3d::Zero()};
