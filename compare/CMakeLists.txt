@@ -37,7 +37,6 @@ add_library(ressort_compare
   src/gnuplot.cpp
   src/output_file.cpp
   src/machine.cpp
-  src/intersections.cpp
   src/bullet_bodies.cpp
   src/bullet_bodies_plan.cpp
 )
@@ -46,14 +45,21 @@ set_target_properties(ressort_compare PROPERTIES EXPORT_NAME compare OUTPUT_NAME
 target_include_directories(ressort_compare
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# CGAL (header-only, Debian's libcgal-dev) decides triangle intersections exactly for the
+# independent count of compare/intersections.hpp, in a library of its own: CGAL::CGAL brings
+# -frounding-math, which must not reach the sources that compile Bullet's or the engine's
+# arithmetic.
+find_package(CGAL REQUIRED)
+add_library(ressort_intersections STATIC src/intersections.cpp)
+target_include_directories(ressort_intersections
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(ressort_intersections PUBLIC ressort::engine
+                      PRIVATE CGAL::CGAL ressort_warnings)
 # Imported targets' include directories are SYSTEM for their consumers, so Bullet's own warnings
 # do not trip -Werror here.
-# CGAL (header-only, Debian's libcgal-dev) decides triangle intersections exactly for the
-# independent count of compare/intersections.hpp; private, like Bullet.
-find_package(CGAL REQUIRED)
 target_link_libraries(ressort_compare
-  PUBLIC ressort::engine ressort::scene
-  PRIVATE PkgConfig::BULLET_FLOAT64 CGAL::CGAL ressort_warnings)
+  PUBLIC ressort::engine ressort::scene ressort_intersections
+  PRIVATE PkgConfig::BULLET_FLOAT64 ressort_warnings)
 
 # What measurements record about the build (run_info.json, report.md): build type, flags, and the
 # git commit, refreshed at every build by a script that rewrites its output only on a change.
