@@ -75,12 +75,19 @@ TEST_F(RunCommand, DefaultOutputDirectoryIsOutSceneStem) {
 }
 
 TEST_F(RunCommand, EveryShippedSceneRuns) {
+  // The scenes of bodies that collide run their first 50 ms here (their contacts start within
+  // it); in full they take from seconds to minutes of stepping (a 64×64 self-colliding cloth
+  // with implicit Euler: `ressort run compare/scenes/cloth_fold.json`).
+  const std::vector<std::string> colliding = {"cloth_fold", "jelly_stack", "jelly_through_cloth"};
   int scenes = 0;
   for (const auto& entry : fs::directory_iterator(scenes_dir)) {
     const fs::path& scene = entry.path();
     if (scene.extension() != ".json") continue;
     ++scenes;
-    const Result r = run(quote(scene.string()) + " --out " + quote(scene.stem().string()));
+    const bool short_run =
+        std::find(colliding.begin(), colliding.end(), scene.stem().string()) != colliding.end();
+    const Result r = run(quote(scene.string()) + " --out " + quote(scene.stem().string()) +
+                         (short_run ? " --duration 0.05" : ""));
     EXPECT_EQ(r.exit_code, 0) << scene << ": " << r.err;
     EXPECT_TRUE(fs::exists(work() / scene.stem() / "trajectory.csv")) << scene;
   }
