@@ -124,6 +124,7 @@ struct Body {
   CollisionSettings collision;
   collide::SurfaceEdges edges;
   std::vector<char> collided;  // particles a collision moved in the last step
+  bool collided_any = false;   // any of them (set by the world's collide())
   bool collides() const { return collision.with_bodies || collision.self; }
 };
 

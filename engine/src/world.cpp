@@ -250,22 +250,27 @@ struct World::Impl {
   }
 
   // Contact between bodies and within bodies (collide/collision_solver.hpp), over the bodies
-  // that have it on; returns whether any particle was moved.
-  bool collide(double h) {
+  // that have it on. A body it moved gets collided_any, and its multistep history restarts
+  // (the step changed behind the back of Störmer–Verlet and leapfrog, as with the supports).
+  void collide(double h) {
     participants.clear();
     int with_bodies = 0;
     bool self = false;
     each_body([&](Body& b) {
+      b.collided_any = false;
       if (!b.collides()) return;
       with_bodies += b.collision.with_bodies;
       self = self || b.collision.self;
       participants.push_back(
           {b.model.get(), &b.surface, &b.edges, &b.collision, &b.state, &b.next, &b.collided});
     });
-    if (!self && with_bodies < 2) return false;
-    const collide::CollisionReport r = collision_solver.solve(participants, h);
-    collision_stats += r;
-    return r.proximity + r.ccd > 0;
+    if (!self && with_bodies < 2) return;
+    collision_stats += collision_solver.solve(participants, h);
+    each_body([](Body& b) {
+      if (!b.collides()) return;
+      b.collided_any = std::find(b.collided.begin(), b.collided.end(), 1) != b.collided.end();
+      if (b.collided_any) b.buffers.history_valid = false;
+    });
   }
 
   // Implicit Euler re-solves with the particles a support or a collision moved held where they
@@ -274,8 +279,7 @@ struct World::Impl {
   void implicit_constrained_solve(double h) {
     bool resolved = false;
     each_body([&](Body& b) {
-      const bool collided =
-          b.collides() && std::find(b.collided.begin(), b.collided.end(), 1) != b.collided.end();
+      const bool collided = b.collided_any;
       if (b.contacts == 0 && !collided) return;
       if (collided) {
         for (std::size_t i = 0; i < b.touched.size(); ++i)
@@ -353,12 +357,7 @@ struct World::Impl {
     const double next_t = t_base + static_cast<double>(next_step - step_base) * h;
     bool refused = false;
     each_body([&](Body& b) { integrate(b, h, next_step, next_t); });
-    if (collide(h)) {
-      each_body([](Body& b) {
-        if (b.collides() && std::find(b.collided.begin(), b.collided.end(), 1) != b.collided.end())
-          b.buffers.history_valid = false;
-      });
-    }
+    collide(h);
     if (settings.integrator == Integrator::implicit_euler) implicit_constrained_solve(h);
     judge_bodies();
     for (std::size_t slot = 0; slot < bodies.size(); ++slot) {

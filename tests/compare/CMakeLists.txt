@@ -24,6 +24,7 @@ gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 # minute in release, many under the sanitizers, so labelled `long` (the asan test preset leaves
 # those out; the collision code runs there through body_contact_test.cpp).
 add_executable(compare_long_tests cloth_fold_test.cpp)
-target_include_directories(compare_long_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
+target_include_directories(compare_long_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                      ${PROJECT_SOURCE_DIR}/tests/engine)
 target_link_libraries(compare_long_tests PRIVATE ressort::compare GTest::gtest_main ressort_warnings)
 gtest_discover_tests(compare_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 900)

@@ -9,25 +9,14 @@
 #include "ressort/compare/intersections.hpp"
 #include "ressort/ressort.hpp"
 #include "world_fixtures.hpp"
+#include "world_intersections.hpp"
 
 namespace ressort {
 namespace {
 
 using Eigen::Vector3d;
 
-std::int64_t intersections(const World& world, const std::vector<BodyId>& ids) {
-  std::vector<compare::SurfaceMesh> meshes;
-  for (BodyId id : ids) {
-    std::vector<float> x(3 * static_cast<std::size_t>(world.surface_vertex_count(id)));
-    world.surface_positions(id, x, /*interpolate=*/false);
-    compare::SurfaceMesh m;
-    m.vertices =
-        Eigen::Map<Eigen::Matrix3Xf>(x.data(), 3, world.surface_vertex_count(id)).cast<double>();
-    m.triangles = world.triangles(id);
-    meshes.push_back(std::move(m));
-  }
-  return compare::intersecting_triangle_pairs(meshes);
-}
+using test::intersections;
 
 TEST(Intersections, CountsCrossingTrianglesAndNotNeighbours) {
   compare::SurfaceMesh a, b;

@@ -10,21 +10,12 @@
 #include "ressort/compare/intersections.hpp"
 #include "ressort/ressort.hpp"
 #include "world_fixtures.hpp"
+#include "world_intersections.hpp"
 
 namespace ressort {
 namespace {
 
 using Eigen::Vector3d;
-
-std::int64_t self_intersections(const World& world, BodyId id) {
-  std::vector<float> x(3 * static_cast<std::size_t>(world.surface_vertex_count(id)));
-  world.surface_positions(id, x, /*interpolate=*/false);
-  compare::SurfaceMesh m;
-  m.vertices =
-      Eigen::Map<Eigen::Matrix3Xf>(x.data(), 3, world.surface_vertex_count(id)).cast<double>();
-  m.triangles = world.triangles(id);
-  return compare::intersecting_triangle_pairs(std::vector<compare::SurfaceMesh>{m});
-}
 
 struct Fold {
   std::int64_t worst = 0;              // most intersecting pairs at any frame
@@ -65,7 +56,7 @@ Fold run_fold(bool upright, Integrator integrator, double dt, double duration) {
     const StepStatus& st = world.step();
     EXPECT_TRUE(st.ok()) << st.message();
     if (!st.ok()) break;
-    if (k % frame == 0) f.worst = std::max(f.worst, self_intersections(world, c));
+    if (k % frame == 0) f.worst = std::max(f.worst, test::intersections(world, {c}));
   }
   f.stats = world.collision_stats();
   f.kinetic = world.energy(c).kinetic;

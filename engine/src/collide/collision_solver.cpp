@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 
 #include "collide/geometry.hpp"
 
@@ -338,35 +337,14 @@ double CollisionSolver::proximity_target(double distance, double thickness, doub
                                : kProximityFraction * (thickness - distance) / h;
 }
 
-// Where a pair of primitives is closest at positions y: the distance, the contact's weights β on
-// its four points (Σ β = 0) and the unit normal from the second primitive to the first.
-struct CollisionSolver::Closest {
-  double distance;
-  std::array<double, 4> beta;
-  Eigen::Vector3d normal;
-};
-
-namespace {
-// Vertex y[0] against triangle y[1..3].
-auto vertex_triangle_closest(const std::array<Eigen::Vector3d, 4>& y) {
-  const PointTriangle pt = point_triangle(y[0], y[1], y[2], y[3]);
-  return std::tuple{pt.distance,
-                    std::array<double, 4>{1.0, -pt.weights[0], -pt.weights[1], -pt.weights[2]},
-                    pt.normal};
-}
-// Edge y[0]y[1] against edge y[2]y[3].
-auto edge_edge_closest(const std::array<Eigen::Vector3d, 4>& y) {
-  const EdgeEdge ee = edge_edge(y[0], y[1], y[2], y[3]);
-  return std::tuple{ee.distance, std::array<double, 4>{1.0 - ee.s, ee.s, -(1.0 - ee.t), -ee.t},
-                    ee.normal};
-}
-}  // namespace
-
 CollisionSolver::Closest CollisionSolver::closest(const std::array<Eigen::Vector3d, 4>& y,
                                                   bool vertex_face) {
-  const auto [distance, beta, normal] =
-      vertex_face ? vertex_triangle_closest(y) : edge_edge_closest(y);
-  return {distance, beta, normal};
+  if (vertex_face) {  // vertex y[0] against triangle y[1..3]
+    const PointTriangle pt = point_triangle(y[0], y[1], y[2], y[3]);
+    return {pt.distance, {1.0, -pt.weights[0], -pt.weights[1], -pt.weights[2]}, pt.normal};
+  }
+  const EdgeEdge ee = edge_edge(y[0], y[1], y[2], y[3]);  // edge y[0]y[1] against y[2]y[3]
+  return {ee.distance, {1.0 - ee.s, ee.s, -(1.0 - ee.t), -ee.t}, ee.normal};
 }
 
 bool CollisionSolver::pair(Pass pass, const std::array<int, 4>& points, int body_a, int body_b,

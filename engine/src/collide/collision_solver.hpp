@@ -97,7 +97,13 @@ class CollisionSolver {
                        std::vector<Aabb>& edge) const;
   void candidates();
   int sweep(Pass pass, double h);  // pairs found (and, but for detect, answered)
-  struct Closest;
+  // Where a pair of primitives is closest: the distance, the contact's weights β on its four
+  // points (Σ β = 0) and the unit normal from the second primitive to the first.
+  struct Closest {
+    double distance;
+    std::array<double, 4> beta;
+    Eigen::Vector3d normal;
+  };
   // One vertex–face (points v, a, b, c) or edge–edge (p0, p1, q0, q1) pair of bodies a and b;
   // start_distance caches their distance at the start of the step (NaN: not yet known).
   bool pair(Pass pass, const std::array<int, 4>& points, int body_a, int body_b, bool vertex_face,
