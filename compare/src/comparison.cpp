@@ -5,8 +5,10 @@
 #include <cmath>
 #include <memory>
 
+#include "ressort/compare/bullet_bodies.hpp"
 #include "ressort/compare/failure_monitor.hpp"
 #include "ressort/compare/frame_schedule.hpp"
+#include "ressort/compare/intersections.hpp"
 #include "ressort/scene/scene_world.hpp"
 #include "ressort/stability.hpp"
 #include "ressort/world.hpp"
@@ -43,6 +45,26 @@ double smallest_error(const std::vector<RunResult>& runs, const ErrorNorm& norm,
     smallest = std::min(smallest, worst);
   }
   return smallest;
+}
+
+/// Each body's centre-of-mass height along `up` at positions x (3×N, scene numbering), m.
+std::vector<double> body_heights(const scene::Scene& scene, const Eigen::Matrix3Xd& x,
+                                 const Eigen::Vector3d& up) {
+  std::vector<double> heights;
+  for (const scene::SceneBody& b : scene.bodies) {
+    const int n = b.def.size();
+    const auto m = scene.model.mass.segment(b.first_particle, n);
+    const Eigen::Vector3d com = x.middleCols(b.first_particle, n) * m / m.sum();
+    heights.push_back(up.dot(com));
+  }
+  return heights;
+}
+
+/// Fills the intersection counts and final heights of a run of a scene whose bodies collide.
+void record_contacts(const scene::Scene& scene, const Eigen::Vector3d& up, RunResult& r) {
+  for (const std::vector<SurfaceMesh>& frame : surface_frames(scene, r.trajectory))
+    r.intersections.push_back(intersecting_triangle_pairs(frame));
+  if (!r.trajectory.x.empty()) r.final_heights = body_heights(scene, r.trajectory.x.back(), up);
 }
 
 }  // namespace
@@ -94,7 +116,7 @@ Comparison run_comparison(const scene::Scene& scene, const ComparisonOptions& op
     }
     r.wall_s_per_step = median(r.wall_s_per_step_repeats);
     if (spec.engine == Engine::bullet) {
-      c.mappings.push_back(plan_bullet_mapping(scene.model, scene.initial, c.dt, spec.bullet));
+      c.mappings.push_back(plan_bullet_mapping(scene, c.dt, spec.bullet));
     }
     say(detail::format("%s: %lld of %lld steps, %s, %.4g ms/step (%.1f s)", spec.id().c_str(),
                        static_cast<long long>(r.steps), static_cast<long long>(planned),
@@ -128,7 +150,13 @@ Comparison run_comparison(const scene::Scene& scene, const ComparisonOptions& op
     c.reference_metrics.push_back(
         measure(scene.model, c.norm, ref.x[f], ref.x[f], ref.t[f], ref.energy[f]));
   }
+  const bool contacts = scene::bodies_collide(scene);
+  if (contacts)
+    for (const scene::SceneBody& b : scene.bodies) c.colliding_bodies.push_back(b.name);
+  const Eigen::Vector3d up =
+      c.gravity.norm() > 0 ? Eigen::Vector3d(-c.gravity.normalized()) : Eigen::Vector3d::UnitZ();
   for (RunResult& r : c.runs) {
+    if (contacts) record_contacts(scene, up, r);
     const std::size_t frames = std::min(r.trajectory.x.size(), ref.x.size());
     for (std::size_t f = 0; f < frames; ++f) {
       r.metrics.push_back(measure(scene.model, c.norm, r.trajectory.x[f], ref.x[f],

@@ -81,7 +81,7 @@ class BulletStepper final : public Stepper {
  public:
   BulletStepper(const scene::Scene& scene, const RunSpec& spec, double h,
                 const BulletOptions& options)
-      : net_(scene.model, scene.initial, h, spec.bullet, options) {}
+      : net_(scene, h, spec.bullet, options) {}
   void step() override { net_.step_unobserved(); }
   const State& observe() override {
     net_.sync();

@@ -92,6 +92,45 @@ std::string tracked_csv(const Comparison& c) {
   return out;
 }
 
+std::string contacts_csv(const Comparison& c) {
+  std::string out = std::string(kContactsHeader) + "\n";
+  for (const RunResult& r : c.runs)
+    for (std::size_t f = 0; f < r.intersections.size(); ++f)
+      out += csv_row({r.spec.id(), std::to_string(f), g17(r.trajectory.t[f]),
+                      std::to_string(r.intersections[f])});
+  return out;
+}
+
+/// The section of report.md on the bodies' contacts: per run, how many drawn triangle pairs
+/// intersect (the independent count, compare/README.md §14), where each body ends, and the time
+/// per step.
+std::string contacts_section(const Comparison& c) {
+  std::ostringstream md;
+  md << "## Bodies in contact\n\n";
+  md << "Intersecting pairs of the bodies' drawn triangles (between bodies, and within a body "
+        "for pairs that share no vertex), counted at every sampled frame by exact predicates "
+        "(CGAL), the same test for both engines; then each body's centre-of-mass height at "
+        "the last sampled frame, m.\n\n";
+  md << "| run | frames with an intersection | most pairs in a frame | pairs at the last frame";
+  for (const std::string& b : c.colliding_bodies) md << " | height of " << b;
+  md << " | time per step | status |\n|---|---|---|---";
+  for (std::size_t b = 0; b < c.colliding_bodies.size(); ++b) md << "|---";
+  md << "|---|---|\n";
+  for (const RunResult& r : c.runs) {
+    const auto& n = r.intersections;
+    md << "| " << r.spec.id() << " | "
+       << std::count_if(n.begin(), n.end(), [](std::int64_t k) { return k > 0; }) << " of "
+       << n.size() << " | " << (n.empty() ? 0 : *std::max_element(n.begin(), n.end())) << " | "
+       << (n.empty() ? 0 : n.back());
+    for (std::size_t b = 0; b < c.colliding_bodies.size(); ++b)
+      md << " | "
+         << (b < r.final_heights.size() ? detail::format("%.4g", r.final_heights[b]) : "—");
+    md << " | " << per_step(r.wall_s_per_step) << " | " << run_status_name(r.status) << " |\n";
+  }
+  md << "\nA failed run is counted up to its last sampled frame.\n\n";
+  return md.str();
+}
+
 /// The frames.csv column and name of the "up" axis: the axis most aligned with gravity (y when
 /// the scene has none).
 std::pair<int, std::string> up_axis(const Eigen::Vector3d& gravity) {
@@ -141,6 +180,10 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
   write_file_atomically(files.frames, frames_csv(c));
   write_file_atomically(files.summary, summary_csv(c));
   write_file_atomically(files.tracked, tracked_csv(c));
+  if (!c.colliding_bodies.empty()) {
+    files.contacts = dir / "contacts.csv";
+    write_file_atomically(files.contacts, contacts_csv(c));
+  }
 
   // Plots.
   std::string runs = "reference", error_runs;
@@ -242,6 +285,8 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
     if (!r.solver.empty()) md << "- " << r.spec.id() << ": " << r.solver << "\n";
   md << "\n";
 
+  if (!c.colliding_bodies.empty()) md << contacts_section(c);
+
   const std::vector<Agreement> pairs = agreements(c);
   if (!pairs.empty()) {
     md << "## ressort and Bullet on the same network\n\n";
@@ -290,7 +335,9 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
   for (const auto& [png, caption] : plot_list) md << "![" << caption << "](" << png << ")\n\n";
   for (const std::string& w : files.warnings) md << "- " << w << "\n";
   md << "\nData: frames.csv (per frame), summary.csv (per run), tracked.csv (tracked "
-        "particle).\n";
+        "particle)"
+     << (c.colliding_bodies.empty() ? "" : ", contacts.csv (intersecting pairs per frame)")
+     << ".\n";
   write_file_atomically(files.report, md.str());
   return files;
 }

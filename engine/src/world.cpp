@@ -900,18 +900,21 @@ Energy World::energy(BodyId id) const {
 }
 
 // The support force is what the applied forces do not explain of the motion over the step:
-// R_i = m_i (v_i(t+h) − v_i(t))/h − F_i(x(t), v(t)) on the particles that touched a collider. At
-// rest it is exactly −F_i (course: P + R = 0), whatever the integrator, explicit or implicit.
+// R_i = m_i (v_i(t+h) − v_i(t))/h − F_i(x(t), v(t)) on the particles that touched a collider or
+// that a collision with a body (or the body itself) moved: there R_i is the contact impulse over
+// the step. At rest it is exactly −F_i (course: P + R = 0), whatever the integrator, explicit or
+// implicit.
 const Eigen::Matrix3Xd& World::contact_forces(BodyId id) const {
   const Body& b = impl_->body(id);
   if (b.reaction_valid) return b.reaction;
   b.reaction.setZero();
-  if (b.has_previous && b.contacts > 0) {
+  if (b.has_previous && (b.contacts > 0 || b.collided_any)) {
     const State& before = b.next;
     b.dynamics->forces(before.x, before.v, b.scratch);
     const double h = b.state.t - before.t;
     for (int i = 0; i < b.model->size(); ++i) {
-      if (!b.touched[static_cast<std::size_t>(i)]) continue;
+      const auto k = static_cast<std::size_t>(i);
+      if (!b.touched[k] && !(b.collided_any && b.collided[k])) continue;
       b.reaction.col(i) =
           b.model->mass[i] * (b.state.v.col(i) - before.v.col(i)) / h - b.scratch.col(i);
     }

@@ -89,11 +89,14 @@ TEST(BodyContact, ACubeDroppedOnAnotherRestsOnItWithoutIntersecting) {
     d->collision.surface = {0.5, 0.4, 0.0};
   }
   const BodyId a = world.add_body(lower), b = world.add_body(upper);
-  double floor_force = 0.0;  // N, summed over the last 400 steps
+  // N, summed over the last 400 steps: the contact forces on both bodies, in which the impulses
+  // between them cancel (equal and opposite, momentum kept to 1e-12), leaving the floor's.
+  double floor_force = 0.0;
   for (int k = 0; k < 4000; ++k) {
     ASSERT_TRUE(world.step().ok());
     ASSERT_EQ(intersections(world, {a, b}), 0) << "at step " << k + 1;
-    if (k >= 3600) floor_force += world.contact_forces(a).row(1).sum();
+    if (k >= 3600)
+      floor_force += world.contact_forces(a).row(1).sum() + world.contact_forces(b).row(1).sum();
   }
   // The floor carries both: its mean reaction over the last 0.2 s is their weight within 1% (the
   // rocking left, ~6 mm/s, moves the load by well under that).

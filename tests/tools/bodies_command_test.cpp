@@ -1,7 +1,8 @@
 // Scenes of several bodies through the `ressort` command: `info` lists each body and the totals,
 // `run` steps a block dropped on a pinned cloth (the two colliding bodies of
 // tests/meshes/scenes/two_bodies.json) to the end and writes each body's range in bodies.csv,
-// `--set` reaches a body's keys, and the Bullet runs, which do not map bodies yet, are refused.
+// `--set` reaches a body's keys, and `compare` runs both engines on the bodies and counts the
+// intersecting triangles of each.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -152,16 +153,31 @@ TEST_F(RunCommand, ExportFramesJoinsTheMeshBodiesSurfaces) {
   EXPECT_EQ(count("f "), 450);
 }
 
-TEST_F(RunCommand, BulletRunsOfSeveralBodiesAreRefusedForNow) {
-  const Result compare = ressort("compare " + quote(two_bodies) + " --out result");
-  expect_bad_input(compare,
-                   "ressort: error: compare: two_bodies.json has 2 bodies with collisions: "
-                   "Bullet's runs do not map bodies or the collisions between them yet (use "
-                   "--bullet none to compare ressort's integrators only)",
-                   work_is_empty());
-  const Result sweep = ressort("sweep " + quote(two_bodies) + " --bullet --out result");
-  expect_bad_input(sweep, "ressort: error: sweep: two_bodies.json has 2 bodies with collisions:",
-                   work_is_empty());
+TEST_F(RunCommand, CompareRunsBothEnginesOnSeveralBodiesAndCountsIntersections) {
+  // The block lands on the cloth at about 0.1 s (5 cm of free fall); 0.2 s of each engine.
+  const Result r = ressort("compare " + quote(two_bodies) +
+                           " --bullet deformable-implicit --integrators semi-implicit-euler "
+                           "--repeats 1 --set /duration=0.2 --out result");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_TRUE(holds(r.out, "contacts    bullet:deformable-implicit: intersecting triangle pairs"));
+  const std::string report = read_text(work() / "result" / "report.md");
+  EXPECT_TRUE(holds(report, "## Bodies in contact"));
+  EXPECT_TRUE(holds(report, "| height of block | height of cloth |"));
+  // contacts.csv: every sampled frame of both runs (0.2 s at 30 frames/s: frames 0 to 6).
+  const auto rows = read_lines(work() / "result" / "contacts.csv");
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows[0], "run,frame,t,intersecting_pairs");
+  std::map<std::string, std::vector<long long>> counts;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto f = split(rows[i], ',');
+    ASSERT_EQ(f.size(), 4u) << rows[i];
+    counts[f[0]].push_back(std::stoll(f[3]));
+  }
+  ASSERT_EQ(counts["ressort:semi-implicit-euler"].size(), 7u);
+  ASSERT_EQ(counts["bullet:deformable-implicit"].size(), 7u);
+  // The cloth collides with itself in ressort: none of its triangles ever cross (the block is a
+  // particle network, without triangles of its own).
+  for (long long n : counts["ressort:semi-implicit-euler"]) EXPECT_EQ(n, 0);
 }
 
 TEST_F(RunCommand, CompareRunsRessortAloneOnSeveralBodies) {

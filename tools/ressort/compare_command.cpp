@@ -1,6 +1,7 @@
 #include "compare_command.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 
 #include <CLI/CLI.hpp>
 #include <cstdlib>
@@ -80,17 +81,6 @@ int compare_command(const CompareOptions& options) {
   } catch (const scene::SceneError& e) {
     return error(exit_bad_input, e.what());
   }
-  // Bullet's side maps one network without contacts between bodies (compare/src/bullet_*): a
-  // scene of several bodies, or with collisions, is not what it would run.
-  if (!theirs->empty() && scene::needs_body_world(*scene)) {
-    return error(exit_bad_input,
-                 fmt::format("compare: {} has {} bod{}{}: Bullet's runs do not map bodies or the "
-                             "collisions between them yet (use --bullet none to compare ressort's "
-                             "integrators only)",
-                             scene->source.filename().string(), scene->bodies.size(),
-                             scene->bodies.size() == 1 ? "y" : "ies",
-                             scene::bodies_collide(*scene) ? " with collisions" : ""));
-  }
   std::string why;
   const std::optional<std::filesystem::path> out_dir =
       output_directory(options.out, scene->source, why);
@@ -132,11 +122,19 @@ int compare_command(const CompareOptions& options) {
                  g.max_distance, g.frames);
     }
   }
+  for (const compare::RunResult& r : result.runs) {
+    if (result.colliding_bodies.empty()) break;
+    const auto& n = r.intersections;
+    fmt::print("contacts    {}: intersecting triangle pairs in {} of {} frames (at most {})\n",
+               r.spec.id(), std::count_if(n.begin(), n.end(), [](auto k) { return k > 0; }),
+               n.size(), n.empty() ? 0 : *std::max_element(n.begin(), n.end()));
+  }
   fmt::print("reference   {}\n", result.reference.description);
   for (const std::string& w : files.warnings) fmt::print("warning     {}\n", w);
   fmt::print("wrote       {}\n", files.frames.string());
   fmt::print("            {}\n", files.summary.string());
   fmt::print("            {}\n", files.tracked.string());
+  if (!files.contacts.empty()) fmt::print("            {}\n", files.contacts.string());
   for (const auto& p : files.plots) fmt::print("            {}\n", p.string());
   fmt::print("report      {}\n", files.report.string());
   return exit_ok;

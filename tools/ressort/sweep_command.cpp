@@ -233,16 +233,6 @@ int sweep_command(const SweepCommandOptions& options) {
   } catch (const scene::SceneError& e) {
     return error(exit_bad_input, e.what());
   }
-  // Bullet's side maps one network without contacts between bodies (compare/src/bullet_*).
-  if (options.bullet && scene::needs_body_world(*scene)) {
-    return error(exit_bad_input,
-                 fmt::format("sweep: {} has {} bod{}{}: Bullet's runs do not map bodies or the "
-                             "collisions between them yet (leave out --bullet to sweep ressort's "
-                             "integrators only)",
-                             scene->source.filename().string(), scene->bodies.size(),
-                             scene->bodies.size() == 1 ? "y" : "ies",
-                             scene::bodies_collide(*scene) ? " with collisions" : ""));
-  }
   settings.dt_max = scene->settings.dt;
   if (!options.dt_max.empty()) {
     try {

@@ -202,9 +202,11 @@ class World {
   /// In a world of one body the state's t and step become the world's; otherwise they are
   /// replaced by the world's.
   void set_state(BodyId body, State state);
-  const Model& model(BodyId body) const;                      ///< its network as stepped now
-  Energy energy(BodyId body) const;                           ///< of the current state, J
-  const Eigen::Matrix3Xd& contact_forces(BodyId body) const;  ///< last step's, N, 3×N
+  const Model& model(BodyId body) const;  ///< its network as stepped now
+  Energy energy(BodyId body) const;       ///< of the current state, J
+  /// Last step's contact forces on each particle, N, 3×N: from the supports and from collisions
+  /// with bodies (the impulse over the step divided by h); zero elsewhere.
+  const Eigen::Matrix3Xd& contact_forces(BodyId body) const;
   int contact_count(BodyId body) const;  ///< particle–collider contacts in the last step
   Residual residual(BodyId body) const;  ///< distance from equilibrium (one force evaluation)
   double omega_max(BodyId body) const;   ///< ω_max at the state it was added in, rad/s

@@ -56,6 +56,9 @@ struct Comparison {
   std::vector<RunResult> runs;                  ///< in the order of ComparisonOptions::runs
   std::vector<BulletMapping> mappings;          ///< one per Bullet mode run, in run order
   std::optional<ClassicCalibration> classic;    ///< when the classic world was run
+  /// The scene's body names when its bodies collide (each run's intersections and
+  /// final_heights are filled then); empty otherwise.
+  std::vector<std::string> colliding_bodies;
   int repeats = 0;             ///< timing repeats asked for (ComparisonOptions::repeats)
   double timing_budget = 0.0;  ///< s (ComparisonOptions::timing_budget)
 };

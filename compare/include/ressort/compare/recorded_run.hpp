@@ -38,6 +38,13 @@ struct RunResult {
   std::vector<FrameMetrics> metrics;  ///< per frame, against the reference
   double final_rms_error = 0.0;       ///< rms_error of the last frame sampled
   double max_rms_error = 0.0;         ///< largest rms_error over the frames sampled
+  /// Scenes whose bodies collide (scene::bodies_collide), filled by run_comparison(): the
+  /// intersecting pairs of the bodies' drawn triangles at each sampled frame, counted by the
+  /// independent exact test (intersections.hpp; compare/README.md §14). Empty otherwise.
+  std::vector<std::int64_t> intersections;
+  /// The same scenes: each body's centre-of-mass height along −g (z without gravity) at the last
+  /// sampled frame, m, in scene body order. Empty otherwise.
+  std::vector<double> final_heights;
 };
 
 /// Runs `spec` at step h for steps[back()] steps, recording the frames at `steps` (steps[0] =

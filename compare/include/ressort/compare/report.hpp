@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The outputs of `ressort compare`: frames.csv, summary.csv, tracked.csv, report.md and its
-/// PNG plots (gnuplot).
+/// PNG plots (gnuplot), and contacts.csv for a scene whose bodies collide.
 
 #include <filesystem>
 #include <string>
@@ -23,6 +23,10 @@ inline constexpr std::string_view kSummaryHeader =
 /// Header of tracked.csv: the tracked particle's position per run per frame, m.
 inline constexpr std::string_view kTrackedHeader = "run,frame,t,particle,x,y,z";
 
+/// Header of contacts.csv, written for a scene whose bodies collide: one row per run per frame,
+/// the intersecting pairs of the bodies' drawn triangles (intersections.hpp), t in s.
+inline constexpr std::string_view kContactsHeader = "run,frame,t,intersecting_pairs";
+
 /// The RMS distance between two runs of a comparison (max and final over their common frames,
 /// relative to the bounding-box diagonal): how closely two engines agree on the same network.
 struct Agreement {
@@ -41,8 +45,9 @@ std::vector<Agreement> agreements(const Comparison& comparison);
 /// What write_report() wrote.
 struct ReportFiles {
   std::filesystem::path frames, summary, tracked, report;  ///< the CSV files and report.md
-  std::vector<std::filesystem::path> plots;                ///< PNGs made
-  std::vector<std::string> warnings;  ///< plots that could not be made, one line each
+  std::filesystem::path contacts;  ///< contacts.csv, or empty (no collision between bodies)
+  std::vector<std::filesystem::path> plots;  ///< PNGs made
+  std::vector<std::string> warnings;         ///< plots that could not be made, one line each
 };
 
 /// Writes the outputs into `dir` (created if needed). Each file is written as "<name>.partial"
