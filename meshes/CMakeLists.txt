@@ -9,13 +9,19 @@ add_library(ressort_meshes
   src/meshes/frame_export.cpp
   src/meshes/gmsh_reader.cpp
   src/meshes/import.cpp
+  src/meshes/input_limits.cpp
   src/meshes/jelly.cpp
   src/meshes/load_network.cpp
+  src/meshes/medit_reader.cpp
+  src/meshes/memory_limit.cpp
   src/meshes/mesh_file.cpp
   src/meshes/network.cpp
   src/meshes/network_builder.cpp
   src/meshes/obj_text.cpp
+  src/meshes/off_reader.cpp
   src/meshes/placement.cpp
+  src/meshes/ply_reader.cpp
+  src/meshes/polygon_file.cpp
   src/meshes/surface.cpp
   src/meshes/tet_mesh.cpp
   src/meshes/tetgen_reader.cpp

@@ -1,3 +1,9 @@
+# The fuzz preset builds the libFuzzer targets alone (tests/fuzz/, clang with -fsanitize=fuzzer).
+if(RESSORT_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -13,6 +19,7 @@ endif()
 if(RESSORT_BUILD_TOOLS)
   add_subdirectory(tools)
   add_subdirectory(compare)  # compare_tests run the ressort command too
+  add_subdirectory(bad_inputs)  # the catalogue of bad scenes and meshes, through the command
 endif()
 add_subdirectory(benchmarks)
 

@@ -12,6 +12,7 @@ add_library(ressort_scene
   src/json_file.cpp
   src/mesh_section.cpp
   src/body_section.cpp
+  src/finite_check.cpp
   src/scene_world.cpp
 )
 add_library(ressort::scene ALIAS ressort_scene)

@@ -76,6 +76,7 @@ add_executable(mesh_tests
   mesh_bad_files_test.cpp
   mesh_manifest_test.cpp
   mesh_export_test.cpp
+  mesh_polygon_readers_test.cpp
 )
 target_link_libraries(mesh_tests PRIVATE ressort::meshes ressort::engine GTest::gtest_main
                       ressort_warnings)

@@ -76,12 +76,12 @@ TEST(BadFiles, DegenerateTrianglesAndZeroLengthEdges) {
   TempDir dir;
   const std::string fix =
       " (drop them with drop_degenerate (--drop-degenerate), or lower the weld tolerance)";
-  // Collinear corners: zero area.
+  // Collinear corners: zero area, which no weld tolerance changes.
   const auto flat = dir.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 4\nf 1 2 3\n");
   EXPECT_EQ(import_error(flat),
             "flat.obj: 1 degenerate triangle(s); the first, triangle 1, has zero area near (0, 0, "
-            "0)" +
-                fix);
+            "0) (drop them with drop_degenerate (--drop-degenerate), or remove them from the "
+            "file)");
   // Two corners that weld into one: a zero-length edge.
   const auto weld =
       dir.write("weld.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1e-9 0\nf 1 2 3\nf 2 4 3\n");
@@ -102,6 +102,13 @@ TEST(BadFiles, DuplicateFaces) {
   const auto file = dir.write("twice.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 3 2 1\n");
   EXPECT_EQ(import_error(file),
             "twice.obj: 1 duplicate triangle(s) on the same three vertices as an earlier one; the "
+            "first is triangle 1 (drop them with drop_degenerate (--drop-degenerate), or remove "
+            "them from the file)");
+  // Made by welding two corners the file puts apart: then a lower tolerance is the advice.
+  const auto welded =
+      dir.write("welded.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1e-9 0\nf 1 2 3\nf 1 4 3\n");
+  EXPECT_EQ(import_error(welded),
+            "welded.obj: 1 duplicate triangle(s) on the same three vertices as an earlier one; the "
             "first is triangle 1 (drop them with drop_degenerate (--drop-degenerate), or lower "
             "the weld tolerance)");
 }

@@ -33,7 +33,8 @@ TEST(TetGen, RefusesOutOfRangeNodesAndTruncatedFiles) {
             "t.ele:2: a node number 4 is out of range [0, 3]");
   dir.write("t.ele", "2 4 0\n0 0 1 2 3\n");
   EXPECT_EQ(error_of([&] { read_tet_mesh(dir.path() / "t.node"); }),
-            "t.ele:2: ends early, expected a tetrahedron number (the file is truncated)");
+            "t.ele:1: the number of tetrahedra is 2, but the rest of the file holds at most 1 (the "
+            "file is truncated or the count is wrong)");
   std::filesystem::remove(dir.path() / "t.node");
   EXPECT_NE(error_of([&] { read_tet_mesh(dir.path() / "t.ele"); }).find("t.node: no such file"),
             std::string::npos);

@@ -1,7 +1,11 @@
 // The `ressort` command: subcommands over the engine and the scene files.
+#include <unistd.h>
 #include <CLI/CLI.hpp>
+
 #include <algorithm>
+#include <cstdlib>
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "compare_command.hpp"
@@ -10,7 +14,25 @@
 #include "stability_command.hpp"
 #include "sweep_command.hpp"
 
+namespace {
+
+/// An allocation that fails anywhere (a vector, a JSON document, a mesh) ends the run with this
+/// line and exit code 1, instead of a std::bad_alloc that a command's own handler might call
+/// "cannot read it" or that escapes as "terminate called". Written with write(2): nothing may be
+/// allocated now. Inputs that would need more than the memory limit are refused before, with
+/// the amount (meshes/README.md, "Bad files").
+[[noreturn]] void out_of_memory() {
+  constexpr char message[] =
+      "ressort: error: out of memory (the input needs more memory than this machine can give: "
+      "use a smaller mesh, lattice or scene)\n";
+  [[maybe_unused]] const auto written = ::write(2, message, sizeof message - 1);
+  std::_Exit(1);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  std::set_new_handler(out_of_memory);
   CLI::App app{"Ressort: particle/spring networks, stepped by the integrators of the course",
                "ressort"};
   app.require_subcommand(1);
@@ -36,10 +58,18 @@ int main(int argc, char** argv) {
     std::cerr << "ressort: error: " << message << " (see ressort --help)\n";
     return ressort::cli::exit_bad_input;
   }
-  if (run->parsed()) return ressort::cli::run_command(run_options);
-  if (info->parsed()) return ressort::cli::info_command(info_options);
-  if (stability->parsed()) return ressort::cli::stability_command(stability_options);
-  if (compare->parsed()) return ressort::cli::compare_command(compare_options);
-  if (sweep->parsed()) return ressort::cli::sweep_command(sweep_options);
+  try {
+    if (run->parsed()) return ressort::cli::run_command(run_options);
+    if (info->parsed()) return ressort::cli::info_command(info_options);
+    if (stability->parsed()) return ressort::cli::stability_command(stability_options);
+    if (compare->parsed()) return ressort::cli::compare_command(compare_options);
+    if (sweep->parsed()) return ressort::cli::sweep_command(sweep_options);
+  } catch (const std::bad_alloc&) {
+    out_of_memory();  // Eigen's allocations throw without calling the new handler
+  } catch (const std::exception& e) {
+    // Nothing may end as "terminate called": one line, exit 1 (a failure, not bad input).
+    std::cerr << "ressort: error: " << e.what() << "\n";
+    return 1;
+  }
   return ressort::cli::exit_bad_input;  // unreachable: require_subcommand(1)
 }

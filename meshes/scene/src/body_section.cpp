@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "finite_check.hpp"
 #include "mesh_section.hpp"
 #include "ressort/meshes/body_def.hpp"
 #include "ressort/scene/scene_error.hpp"
@@ -227,6 +228,9 @@ BodyRead read_body(const JsonNode& node, BodyForm form, const std::filesystem::p
   for (const std::size_t k : defaulted_rest) {
     Spring& s = def.springs[k];
     s.rest_length = (def.positions.col(s.j) - def.positions.col(s.i)).norm();
+  }
+  if (const auto overflow = find_overflow(def, body.mesh != nullptr)) {
+    fail(file_name, node.pointer() + overflow->where, overflow->problem, nullptr, overflow->fix);
   }
   // The surface (a mesh's triangles and embedding) for drawing and contact.
   if (body.mesh) {

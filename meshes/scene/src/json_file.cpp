@@ -6,6 +6,8 @@
 #include <cstring>
 #include <memory>
 
+#include "ressort/meshes/memory_limit.hpp"
+
 namespace ressort::scene::detail {
 
 TextPosition text_position(std::string_view text, std::size_t offset) {
@@ -35,6 +37,34 @@ std::string without_exception_id(const std::string& what) {
 
 }  // namespace
 
+void check_json_depth(std::string_view text, std::string_view name) {
+  std::size_t depth = 0;
+  bool in_string = false, escaped = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_json_depth) {
+        const TextPosition at = text_position(text, i);
+        fail(std::string(name) + ":" + std::to_string(at.line) + ":" + std::to_string(at.column),
+             "",
+             "arrays and objects nested deeper than " + std::to_string(max_json_depth) + " levels",
+             nullptr, "a scene nests at most a few levels; check the generator");
+      }
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 Json read_json_file(const std::filesystem::path& file, std::string_view name) {
   const Json path = file.string();
   std::error_code error;
@@ -58,6 +88,21 @@ Json read_json_file(const std::filesystem::path& file, std::string_view name) {
     fail(name, "", std::string("cannot open: ") + std::strerror(errno), &path,
          "check the file's permissions");
   }
+  std::error_code size_error;
+  const auto size = std::filesystem::file_size(file, size_error);
+  if (!size_error && size > max_scene_file_bytes) {
+    fail(name, "",
+         "is " + std::to_string(size >> 20) + " MiB, larger than the " +
+             std::to_string(max_scene_file_bytes >> 20) + " MiB a scene file may be",
+         nullptr, "give large networks as a mesh file (the \"mesh\" section)");
+  }
+  // A parsed JSON number takes 16 bytes and a list's slots more: 40 bytes per byte of text bounds
+  // the document and the scene built from it.
+  if (!size_error) {
+    const std::string memory =
+        meshes::memory_problem(40.0 * static_cast<double>(size), "reading it");
+    if (!memory.empty()) fail(name, "", memory, nullptr, meshes::memory_fix);
+  }
   std::string text;
   char chunk[65536];
   std::size_t count = 0;
@@ -67,6 +112,7 @@ Json read_json_file(const std::filesystem::path& file, std::string_view name) {
          "check the file and the disk");
   }
 
+  check_json_depth(text, name);
   try {
     return Json::parse(text);
   } catch (const Json::parse_error& e) {

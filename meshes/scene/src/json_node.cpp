@@ -6,27 +6,68 @@
 
 namespace ressort::scene::detail {
 
-std::string render(const Json& value) {
-  // JSON cannot spell non-finite numbers and nlohmann would print them as null.
+namespace {
+
+/// Longest rendering of an array or object (characters); a whole "particles" list is no help.
+constexpr std::size_t max_structured_length = 60;
+/// Longest rendering of a string: paths are shown whole, a 100 KB token is not.
+constexpr std::size_t max_string_length = 200;
+
+/// A scalar as compact JSON (nan and inf spelled out: JSON cannot, and nlohmann would print
+/// null), cut after `limit` characters.
+std::string render_scalar(const Json& value, std::size_t limit) {
   if (value.is_number_float() && !std::isfinite(value.get<double>())) {
     const double d = value.get<double>();
     return std::isnan(d) ? "nan" : (d > 0 ? "inf" : "-inf");
   }
   // Compact dump escapes control characters, so the message stays on one line.
   std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
-  // Arrays and objects are cut short (a whole "particles" list is no help); strings such as
-  // paths are shown whole.
-  constexpr std::size_t max_length = 60;
-  if (value.is_structured() && text.size() > max_length) {
-    text = text.substr(0, max_length - 3) + "...";
+  if (text.size() > limit) {
+    text = text.substr(0, limit) + "... (" + std::to_string(text.size()) + " characters)";
   }
+  return text;
+}
+
+/// Appends `value` to `out` as compact JSON until `out` passes `limit` characters. Each level
+/// writes a bracket first, so the recursion is never deeper than `limit`, however deep the
+/// value nests.
+void render_into(const Json& value, std::string& out, std::size_t limit) {
+  if (out.size() > limit) return;
+  if (!value.is_structured()) {
+    out += render_scalar(value, limit);
+    return;
+  }
+  out += value.is_array() ? '[' : '{';
+  bool first = true;
+  for (auto it = value.begin(); it != value.end() && out.size() <= limit; ++it) {
+    if (!first) out += ',';
+    first = false;
+    if (value.is_object()) out += render_scalar(Json(it.key()), limit) + ":";
+    render_into(*it, out, limit);
+  }
+  out += value.is_array() ? ']' : '}';
+}
+
+}  // namespace
+
+std::string render(const Json& value) {
+  if (!value.is_structured()) return render_scalar(value, max_string_length);
+  std::string text;
+  render_into(value, text, max_structured_length);
+  if (text.size() > max_structured_length) text = text.substr(0, max_structured_length - 3) + "...";
   return text;
 }
 
 void fail(std::string_view file, std::string_view where, std::string_view problem, const Json* got,
           std::string_view fix) {
   std::string message(file);
-  if (!where.empty()) message.append(": ").append(where);
+  // A pointer through a 100 KB key is quoted in part.
+  if (where.size() > max_string_length) {
+    message.append(": ").append(where.substr(0, max_string_length));
+    message.append("... (" + std::to_string(where.size()) + " characters)");
+  } else if (!where.empty()) {
+    message.append(": ").append(where);
+  }
   message.append(": ").append(problem);
   if (got != nullptr) message.append(", got ").append(render(*got));
   if (!fix.empty()) message.append(" (").append(fix).append(")");

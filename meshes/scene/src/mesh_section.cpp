@@ -2,6 +2,7 @@
 
 #include <exception>
 #include <memory>
+#include <new>
 #include <string>
 
 #include "ressort/meshes/load_network.hpp"
@@ -161,8 +162,13 @@ MeshBody read_mesh(const JsonNode& body, const JsonNode& mesh,
   std::shared_ptr<meshes::Network> network;
   try {
     network = std::make_shared<meshes::Network>(meshes::load_network(path, o));
+  } catch (const meshes::PinError& e) {
+    fail(scene_file.filename().string(),
+         mesh.pointer() + "/pins/" + e.rule() + "/" + std::to_string(e.index()), e.what());
   } catch (const meshes::MeshError& e) {
     fail(scene_file.filename().string(), file.pointer(), e.what());
+  } catch (const std::bad_alloc&) {
+    throw;  // reported once, as "out of memory", by the command
   } catch (const std::exception& e) {
     // Anything else (memory, the file system) is still one line about this file, not a crash.
     fail(scene_file.filename().string(), file.pointer(),

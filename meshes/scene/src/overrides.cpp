@@ -1,5 +1,7 @@
 #include "overrides.hpp"
 
+#include "json_file.hpp"
+
 #include <optional>
 #include <vector>
 
@@ -42,6 +44,8 @@ std::optional<std::size_t> array_index(const std::string& token) {
 /// VALUE as JSON if it parses (numbers, true, [1,2], "quoted"), otherwise as the string itself,
 /// so `--set /integrator=rk4` needs no shell-quoted JSON quotes.
 Json parse_value(const std::string& text, std::string_view file, const std::string& where) {
+  // Named without the value, which may be 100 KB long.
+  check_json_depth(text, std::string(file) + ": --set value");
   try {
     return Json::parse(text);
   } catch (const Json::parse_error&) {

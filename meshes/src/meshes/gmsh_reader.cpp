@@ -4,6 +4,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "meshes/input_limits.hpp"
 #include "meshes/mesh_file.hpp"
 #include "meshes/tet_readers.hpp"
 #include "meshes/token_reader.hpp"
@@ -22,7 +23,7 @@ struct NodeTags {
   int at(const TokenReader& in, std::size_t line, std::string_view token) const {
     long long tag = 0;
     if (!parse_integer(token, tag)) {
-      detail::fail(in.name(), line, "expected a node tag, got '" + std::string(token) + "'");
+      detail::fail(in.name(), line, "expected a node tag, got '" + excerpt(token) + "'");
     }
     const auto it = index.find(tag);
     if (it == index.end()) {
@@ -35,7 +36,7 @@ struct NodeTags {
 /// Expects `$End<section>` next.
 void expect_end(TokenReader& in, std::string_view section) {
   const std::string end = "$End" + std::string(section);
-  if (in.peek() != end) in.fail("expected " + end + ", got '" + std::string(in.peek()) + "'");
+  if (in.peek() != end) in.fail("expected " + end + ", got '" + excerpt(in.peek()) + "'");
   in.next(end);
 }
 
@@ -58,7 +59,7 @@ void add_element(const TokenReader& in, std::size_t line, long long type,
 }
 
 void read_nodes_22(TokenReader& in, TetMesh& mesh, NodeTags& tags) {
-  const long long n = in.integer("the number of nodes", 1, big);
+  const long long n = in.count("the number of nodes", 4);
   mesh.nodes.resize(3, n);
   for (long long i = 0; i < n; ++i) {
     const long long tag = in.integer("a node tag", 1, std::numeric_limits<long long>::max());
@@ -69,7 +70,7 @@ void read_nodes_22(TokenReader& in, TetMesh& mesh, NodeTags& tags) {
 }
 
 void read_elements_22(TokenReader& in, TetMesh& mesh, const NodeTags& tags) {
-  const long long n = in.integer("the number of elements", 0, big);
+  const long long n = in.count("the number of elements", 3);
   for (long long e = 0; e < n; ++e) {
     const std::size_t at = in.line();
     std::vector<std::string_view> line = in.rest_of_line();
@@ -85,8 +86,8 @@ void read_elements_22(TokenReader& in, TetMesh& mesh, const NodeTags& tags) {
 }
 
 void read_nodes_41(TokenReader& in, TetMesh& mesh, NodeTags& tags) {
-  const long long blocks = in.integer("the number of node blocks", 0, big);
-  const long long n = in.integer("the number of nodes", 1, big);
+  const long long blocks = in.count("the number of node blocks", 4);
+  const long long n = in.count("the number of nodes", 4);
   in.integer("the smallest node tag", 0, std::numeric_limits<long long>::max());
   in.integer("the largest node tag", 0, std::numeric_limits<long long>::max());
   mesh.nodes.resize(3, n);
@@ -113,7 +114,7 @@ void read_nodes_41(TokenReader& in, TetMesh& mesh, NodeTags& tags) {
 }
 
 void read_elements_41(TokenReader& in, TetMesh& mesh, const NodeTags& tags) {
-  const long long blocks = in.integer("the number of element blocks", 0, big);
+  const long long blocks = in.count("the number of element blocks", 4);
   in.integer("the number of elements", 0, big);
   in.integer("the smallest element tag", 0, std::numeric_limits<long long>::max());
   in.integer("the largest element tag", 0, std::numeric_limits<long long>::max());
@@ -121,7 +122,7 @@ void read_elements_41(TokenReader& in, TetMesh& mesh, const NodeTags& tags) {
     in.integer("an entity dimension", 0, 3);
     in.integer("an entity tag", std::numeric_limits<int>::min(), big);
     const long long type = in.integer("an element type", 1, 1000);
-    const long long count = in.integer("the elements in the block", 0, big);
+    const long long count = in.count("the elements in the block", 2);
     for (long long e = 0; e < count; ++e) {
       const std::size_t at = in.line();
       std::vector<std::string_view> line = in.rest_of_line();
@@ -143,7 +144,7 @@ TetMesh read_gmsh(const std::filesystem::path& file) {
   while (!in.done()) {
     const std::string section(in.next("a $Section"));
     if (section.empty() || section[0] != '$' || section.rfind("$End", 0) == 0) {
-      in.fail("expected a $Section, got '" + section + "'");
+      in.fail("expected a $Section, got '" + excerpt(section) + "'");
     }
     const std::string body = section.substr(1);
     if (body == "MeshFormat") {

@@ -11,11 +11,14 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include "meshes/mesh_file.hpp"
 #include "meshes/obj_text.hpp"
+#include "meshes/polygon_mesh.hpp"
 #include "meshes/weld.hpp"
 
 namespace ressort::meshes {
@@ -119,11 +122,46 @@ bool is_utf16(const std::filesystem::path& file) {
          ((bom[0] == 0xFE && bom[1] == 0xFF) || (bom[0] == 0xFF && bom[1] == 0xFE));
 }
 
-bool is_obj(const std::filesystem::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char ch) { return std::tolower(ch); });
-  return ext == ".obj";
+bool is_obj(const std::filesystem::path& file) { return detail::lower_extension(file) == ".obj"; }
+
+/// A scene of one mesh holding `polygons` fan-triangulated (corner 0 with each later edge), as
+/// assimp's triangulation would give it for convex polygons: a quad becomes two triangles on its
+/// corners, so the quads are recognized as for any other file. Vertices are stored in single
+/// precision like assimp's; the import takes the exact ones from `polygons`.
+std::unique_ptr<aiScene> triangulated_scene(const detail::PolygonMesh& polygons) {
+  auto scene = std::make_unique<aiScene>();
+  auto mesh = std::make_unique<aiMesh>();
+  mesh->mNumVertices = static_cast<unsigned>(polygons.positions.size());
+  mesh->mVertices = new aiVector3D[mesh->mNumVertices];
+  for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+    const Eigen::Vector3d& p = polygons.positions[v];
+    mesh->mVertices[v] =
+        aiVector3D(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()));
+  }
+  std::size_t faces = 0;
+  for (const unsigned a : polygons.arity) faces += a <= 3 ? 1 : a - 2;
+  mesh->mNumFaces = static_cast<unsigned>(faces);
+  mesh->mFaces = new aiFace[faces];
+  std::size_t out = 0, offset = 0;
+  const auto add = [&](std::initializer_list<unsigned> corners) {
+    aiFace& face = mesh->mFaces[out++];
+    face.mNumIndices = static_cast<unsigned>(corners.size());
+    face.mIndices = new unsigned[corners.size()];
+    std::copy(corners.begin(), corners.end(), face.mIndices);
+  };
+  for (const unsigned a : polygons.arity) {
+    const unsigned* c = polygons.corners.data() + offset;
+    offset += a;
+    if (a == 1) add({c[0]});
+    if (a == 2) add({c[0], c[1]});
+    for (unsigned k = 1; k + 1 < a; ++k) add({c[0], c[k], c[k + 1]});
+  }
+  scene->mRootNode = new aiNode();
+  scene->mRootNode->mNumMeshes = 1;
+  scene->mRootNode->mMeshes = new unsigned[1]{0};
+  scene->mNumMeshes = 1;
+  scene->mMeshes = new aiMesh* [1] { mesh.release() };
+  return scene;
 }
 
 /// Fails with the OBJ line of the first problem, if the file is an OBJ file and one is found.
@@ -190,20 +228,10 @@ void follow_obj_vertex_order(const std::filesystem::path& file, const Eigen::Aff
     for (int& v : q) v = rank[static_cast<std::size_t>(v)];
 }
 
-}  // namespace
-
-Surface import_surface(const std::filesystem::path& file, const ImportOptions& options) {
-  const std::string name = detail::display_name(file);
-  detail::check_readable(file);
-  if (!(options.weld_tolerance >= 0.0) || !std::isfinite(options.weld_tolerance)) {
-    fail(name, 0, "weld tolerance must be >= 0, got " + detail::number(options.weld_tolerance),
-         "a fraction of the bounding-box diagonal, e.g. 1e-6");
-  }
-
-  // Read without triangulation first, so the quads of the file can be recognized afterwards, and
-  // without JoinIdenticalVertices: it merges corners closer than its own fixed epsilon, which
-  // would override a weld tolerance below it. The weld by position below does all the merging.
-  Assimp::Importer importer;
+/// Reads `file` through assimp into `importer`, triangulated, with each mesh's faces before
+/// triangulation in `sources`.
+const aiScene* read_with_assimp(Assimp::Importer& importer, const std::filesystem::path& file,
+                                const std::string& name, std::vector<SourceFaces>& sources) {
   const aiScene* scene = importer.ReadFile(file.string(), 0);
   if (scene == nullptr) {
     const std::string error = importer.GetErrorString();
@@ -220,13 +248,53 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
     }
     fail(name, 0, "contains no mesh", "give a file with faces");
   }
-  std::vector<SourceFaces> sources;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m)
     sources.push_back(source_faces(*scene->mMeshes[m]));
   scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
   if (scene == nullptr) {
     fail(name, 0, std::string("assimp cannot triangulate it: ") + importer.GetErrorString());
   }
+  return scene;
+}
+
+}  // namespace
+
+Surface import_surface(const std::filesystem::path& file, const ImportOptions& options) {
+  const std::string name = detail::display_name(file);
+  detail::check_readable(file);
+  if (!(options.weld_tolerance >= 0.0) || !std::isfinite(options.weld_tolerance)) {
+    fail(name, 0, "weld tolerance must be >= 0, got " + detail::number(options.weld_tolerance),
+         "a fraction of the bounding-box diagonal, e.g. 1e-6");
+  }
+
+  // PLY and OFF: the project's own checked readers (assimp 5.2 crashes on malformed ones).
+  // Everything else: read by assimp without triangulation first, so the quads of the file can be
+  // recognized afterwards, and without JoinIdenticalVertices: it merges corners closer than its
+  // own fixed epsilon, which would override a weld tolerance below it. The weld by position
+  // below does all the merging.
+  Assimp::Importer importer;
+  std::optional<detail::PolygonMesh> polygons;
+  std::unique_ptr<aiScene> own_scene;
+  std::vector<SourceFaces> sources;
+  const aiScene* scene = nullptr;
+  if (detail::is_polygon_file(file)) {
+    polygons = detail::read_polygon_file(file);
+    sources.push_back({polygons->arity, polygons->corners});
+    own_scene = triangulated_scene(*polygons);
+    scene = own_scene.get();
+  } else {
+    if (is_obj(file)) {
+      if (const auto problem = detail::obj_limit_problem(file))
+        fail(name, problem->line, problem->problem, problem->fix);
+    }
+    scene = read_with_assimp(importer, file, name, sources);
+  }
+  // Positions in double precision where the reader has them (PLY, OFF; OBJ below).
+  const auto vertex = [&](const aiMesh& mesh, unsigned v) {
+    if (polygons) return polygons->positions[v];
+    const aiVector3D& p = mesh.mVertices[v];
+    return Eigen::Vector3d(p.x, p.y, p.z);
+  };
 
   // Every mesh instance, in node order; meshes no node references come last, untransformed.
   std::vector<MeshInstance> instances;
@@ -273,8 +341,7 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
         }
         if (global[v] < 0) {
           global[v] = static_cast<int>(input.size());
-          const aiVector3D& p = mesh.mVertices[v];
-          input.push_back(map * Eigen::Vector3d(p.x, p.y, p.z));
+          input.push_back(map * vertex(mesh, v));
         }
         t.corners[c] = global[v];
       }
@@ -336,6 +403,7 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
   std::vector<char> keep(raw.size(), 1);
   std::size_t first_degenerate = raw.size(), first_duplicate = raw.size();
   std::string degenerate_why;
+  bool weld_can_help = false;  // a degenerate or duplicate triangle made by welding apart corners
   std::set<std::array<int, 3>> faces_seen;
   for (std::size_t t = 0; t < raw.size(); ++t) {
     std::array<int, 3> p{};
@@ -348,6 +416,14 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
     if (p[0] == p[1] || p[1] == p[2] || p[2] == p[0]) {
       why = "has a zero-length edge (two corners are one point after welding at " +
             detail::number(report.weld_distance) + " m)";
+      // A lower tolerance parts the corners only if the file puts them apart.
+      for (std::size_t e = 0; e < 3; ++e) {
+        const std::size_t f = (e + 1) % 3;
+        const auto& k = raw[t].corners;
+        if (p[e] == p[f] &&
+            input[static_cast<std::size_t>(k[e])] != input[static_cast<std::size_t>(k[f])])
+          weld_can_help = true;
+      }
     } else {
       const double longest =
           std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
@@ -366,14 +442,23 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
     std::array<int, 3> sorted = p;
     std::sort(sorted.begin(), sorted.end());
     if (!faces_seen.insert(sorted).second) {
+      const auto& k = raw[t].corners;
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t v = static_cast<std::size_t>(k[static_cast<std::size_t>(c)]);
+        const int founder =
+            weld.first_input[static_cast<std::size_t>(p[static_cast<std::size_t>(c)])];
+        if (input[v] != input[static_cast<std::size_t>(founder)]) weld_can_help = true;
+      }
       keep[t] = 0;
       ++report.dropped_duplicate;
       if (first_duplicate == raw.size()) first_duplicate = t;
     }
   }
   if (!options.drop_degenerate) {
-    constexpr std::string_view fix =
-        "drop them with drop_degenerate (--drop-degenerate), or lower the weld tolerance";
+    // Lowering the weld tolerance is advice only when welding made the bad triangles.
+    const std::string fix =
+        std::string("drop them with drop_degenerate (--drop-degenerate)") +
+        (weld_can_help ? ", or lower the weld tolerance" : ", or remove them from the file");
     if (report.dropped_degenerate > 0) {
       fail(name, 0,
            std::to_string(report.dropped_degenerate) +

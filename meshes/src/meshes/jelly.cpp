@@ -8,6 +8,7 @@
 #include "meshes/edge_key.hpp"
 #include "meshes/mesh_file.hpp"
 #include "meshes/network_builder.hpp"
+#include "ressort/meshes/memory_limit.hpp"
 
 namespace ressort::meshes {
 
@@ -160,6 +161,15 @@ Network build_lattice_jelly(const Surface& surface, const NetworkOptions& option
     lattice.cells[static_cast<std::size_t>(a)] = n;
     lattice.origin[a] = lo[a] - 0.5 * (n * lattice.h - extent[a]);
   }
+  // About 2 KiB per lattice node at most: its springs (up to 13 per node at 28 bytes with their
+  // kind) and position, mass and state, held by the network, the body, the scene's model and the
+  // world (4 copies), and the builder's scratch.
+  constexpr double bytes_per_node = 2048.0;
+  const std::string memory = memory_problem(
+      bytes_per_node * static_cast<double>(lattice.node_count()),
+      "a lattice of " + std::to_string(lattice.cells[0]) + " x " +
+          std::to_string(lattice.cells[1]) + " x " + std::to_string(lattice.cells[2]) + " cells");
+  if (!memory.empty()) fail(name, 0, memory, memory_fix);
   std::vector<int> inside = inside_samples(surface, lattice);
   std::vector<char> active(inside.size(), 0);
   for (std::size_t c = 0; c < inside.size(); ++c) active[c] = inside[c] > 0;

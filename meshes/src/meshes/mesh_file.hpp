@@ -18,6 +18,9 @@ std::string display_name(const std::filesystem::path& file);
 /// Throws MeshError if `file` is missing, is not a regular file, is empty or cannot be opened.
 void check_readable(const std::filesystem::path& file);
 
+/// The extension of `file` in lower case, with its dot (".obj").
+std::string lower_extension(const std::filesystem::path& file);
+
 /// A double rendered with up to 6 significant digits, for messages.
 std::string number(double value);
 

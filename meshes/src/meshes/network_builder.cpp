@@ -3,7 +3,9 @@
 #include <cmath>
 
 #include "meshes/edge_key.hpp"
+#include "meshes/input_limits.hpp"
 #include "meshes/mesh_file.hpp"
+#include "ressort/meshes/mesh_error.hpp"
 
 namespace ressort::meshes::detail {
 
@@ -109,16 +111,27 @@ void finish_network(Network& network, const SpringList& springs, const Eigen::Ve
     return;
   }
   model.pinned.assign(static_cast<std::size_t>(n), false);
-  for (const int i : pins.indices) {
+  // The rule's list and position go with the message, so a scene can point at the rule.
+  const auto fail_pin = [&](const char* rule, std::size_t k, const std::string& problem,
+                            const std::string& fix) {
+    try {
+      fail(name, 0, problem, fix);
+    } catch (const meshes::MeshError& e) {
+      throw PinError(e.what(), rule, k);
+    }
+  };
+  for (std::size_t k = 0; k < pins.indices.size(); ++k) {
+    const int i = pins.indices[k];
     if (i < 0 || i >= n) {
-      fail(name, 0,
-           "pin index " + std::to_string(i) + " is out of range, the network has " +
-               std::to_string(n) + " particles",
-           "indices count from 0, as `ressort info` numbers them");
+      fail_pin("indices", k,
+               "pin index " + std::to_string(i) + " is out of range, the network has " +
+                   std::to_string(n) + " particles",
+               "indices count from 0, as `ressort info` numbers them");
     }
     model.pinned[static_cast<std::size_t>(i)] = true;
   }
-  for (const Eigen::AlignedBox3d& box : pins.boxes) {
+  for (std::size_t k = 0; k < pins.boxes.size(); ++k) {
+    const Eigen::AlignedBox3d& box = pins.boxes[k];
     int inside = 0;
     for (int i = 0; i < n; ++i) {
       if (box.contains(network.rest.col(i))) {
@@ -127,11 +140,11 @@ void finish_network(Network& network, const SpringList& springs, const Eigen::Ve
       }
     }
     if (inside == 0) {
-      fail(name, 0,
-           "pin box [" + number(box.min().x()) + ", " + number(box.min().y()) + ", " +
-               number(box.min().z()) + "] to [" + number(box.max().x()) + ", " +
-               number(box.max().y()) + ", " + number(box.max().z()) + "] contains no particle",
-           "boxes are in scene coordinates (m), after the mesh placement");
+      fail_pin("boxes", k,
+               "pin box [" + number(box.min().x()) + ", " + number(box.min().y()) + ", " +
+                   number(box.min().z()) + "] to [" + number(box.max().x()) + ", " +
+                   number(box.max().y()) + ", " + number(box.max().z()) + "] contains no particle",
+               "boxes are in scene coordinates (m), after the mesh placement");
     }
   }
   for (const Eigen::Vector3d& point : pins.nearest) {
@@ -139,13 +152,14 @@ void finish_network(Network& network, const SpringList& springs, const Eigen::Ve
     (network.rest.colwise() - point).colwise().squaredNorm().minCoeff(&nearest);
     model.pinned[static_cast<std::size_t>(nearest)] = true;
   }
-  for (const std::string& group : pins.groups) {
+  for (std::size_t k = 0; k < pins.groups.size(); ++k) {
+    const std::string& group = pins.groups[k];
     const auto it = groups.find(group);
     if (it == groups.end()) {
       std::string names;
       for (const auto& [g, members] : groups) names += (names.empty() ? "" : ", ") + g;
-      fail(name, 0, "no group named '" + group + "'",
-           names.empty() ? "the file has no named groups" : "the groups are: " + names);
+      fail_pin("groups", k, "no group named '" + excerpt(group) + "'",
+               names.empty() ? "the file has no named groups" : "the groups are: " + names);
     }
     for (const int i : it->second) model.pinned[static_cast<std::size_t>(i)] = true;
   }

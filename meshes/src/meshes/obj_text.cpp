@@ -5,8 +5,11 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <utility>
 #include <vector>
+
+#include "meshes/input_limits.hpp"
 
 namespace ressort::meshes::detail {
 
@@ -21,6 +24,45 @@ std::vector<std::string> words(const std::string& line) {
 }
 
 }  // namespace
+
+std::optional<ObjProblem> obj_limit_problem(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  std::size_t line = 0;
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    ++line;
+    const std::string_view row(text.data() + start, end - start);
+    start = end + 1;
+    if (row.size() > max_line_bytes) {
+      return ObjProblem{line,
+                        "line is " + std::to_string(row.size()) + " bytes long, more than the " +
+                            std::to_string(max_line_bytes) + " allowed",
+                        "split it: one vertex or face per line"};
+    }
+    std::vector<std::string> w = words(std::string(row));
+    if (w.empty()) continue;
+    if ((w[0] == "f" || w[0] == "l" || w[0] == "p") && w.size() - 1 > max_face_corners) {
+      return ObjProblem{line,
+                        "face has " + std::to_string(w.size() - 1) + " corners, more than the " +
+                            std::to_string(max_face_corners) + " allowed",
+                        "split the polygon into smaller ones"};
+    }
+    if (w[0] != "v" && w[0] != "vt" && w[0] != "vn") continue;
+    for (std::size_t k = 1; k < w.size(); ++k) {
+      if (w[k].size() > max_number_chars) {
+        return ObjProblem{line,
+                          "a number is " + std::to_string(w[k].size()) + " characters long: '" +
+                              excerpt(w[k]) + "'",
+                          "a number has at most 64 characters"};
+      }
+    }
+  }
+  return std::nullopt;
+}
 
 std::optional<ObjProblem> diagnose_obj(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -39,13 +81,13 @@ std::optional<ObjProblem> diagnose_obj(const std::filesystem::path& file) {
   for (std::size_t n = 0; n < lines.size(); ++n) {
     const std::vector<std::string> w = words(lines[n]);
     if (w.empty()) continue;
-    const auto at = [&](std::string problem) { return ObjProblem{n + 1, std::move(problem)}; };
+    const auto at = [&](std::string problem) { return ObjProblem{n + 1, std::move(problem), {}}; };
     if (w[0] == "v") {
       ++seen;
       for (std::size_t k = 1; k < w.size() && k <= 3; ++k) {
         const double value = std::strtod(w[k].c_str(), nullptr);
         if (!std::isfinite(value)) {
-          return at("vertex " + std::to_string(seen) + " has coordinate '" + w[k] +
+          return at("vertex " + std::to_string(seen) + " has coordinate '" + excerpt(w[k]) +
                     "', which is not a finite number");
         }
       }
@@ -55,7 +97,7 @@ std::optional<ObjProblem> diagnose_obj(const std::filesystem::path& file) {
         long value = 0;
         const auto [end, ec] = std::from_chars(index.data(), index.data() + index.size(), value);
         if (ec != std::errc() || end != index.data() + index.size()) {
-          return at("corner '" + w[k] + "' does not start with a vertex index");
+          return at("corner '" + excerpt(w[k]) + "' does not start with a vertex index");
         }
         if (value == 0) return at("vertex index 0 is invalid (OBJ counts from 1)");
         if (value > total) {

@@ -16,7 +16,13 @@ namespace ressort::meshes::detail {
 struct ObjProblem {
   std::size_t line = 0;  ///< line number, from 1
   std::string problem;   ///< what is wrong there
+  std::string fix;       ///< how to fix it, when the problem is not the file's content
 };
+
+/// The first line of an OBJ file beyond the limits of input_limits.hpp (a line longer than
+/// max_line_bytes, a face of more than max_face_corners corners, a number longer than
+/// max_number_chars), or nothing. Checked before assimp reads the file: assimp 5.2 hangs on them.
+std::optional<ObjProblem> obj_limit_problem(const std::filesystem::path& file);
 
 /// The first problem in an OBJ file, or nothing if none is found:
 /// a face, line or point index that is not an integer, is 0, or is out of range (OBJ counts

@@ -8,24 +8,13 @@
 
 namespace ressort::meshes {
 
-namespace {
-
-std::string lower_extension(const std::filesystem::path& file) {
-  std::string ext = file.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-}  // namespace
-
 bool is_tet_mesh_file(const std::filesystem::path& file) {
-  const std::string ext = lower_extension(file);
-  return ext == ".node" || ext == ".ele" || ext == ".msh" || ext == ".vtk";
+  const std::string ext = detail::lower_extension(file);
+  return ext == ".node" || ext == ".ele" || ext == ".msh" || ext == ".vtk" || ext == ".mesh";
 }
 
 TetMesh read_tet_mesh(const std::filesystem::path& file) {
-  const std::string ext = lower_extension(file);
+  const std::string ext = detail::lower_extension(file);
   TetMesh mesh;
   if (ext == ".node" || ext == ".ele") {
     mesh = detail::read_tetgen(file);
@@ -33,9 +22,12 @@ TetMesh read_tet_mesh(const std::filesystem::path& file) {
     mesh = detail::read_gmsh(file);
   } else if (ext == ".vtk") {
     mesh = detail::read_vtk(file);
+  } else if (ext == ".mesh") {
+    mesh = detail::read_medit(file);
   } else {
-    detail::fail(detail::display_name(file), 0, "is not a tet-mesh file",
-                 "tet meshes are .node/.ele (TetGen), .msh (Gmsh) or .vtk (legacy VTK)");
+    detail::fail(
+        detail::display_name(file), 0, "is not a tet-mesh file",
+        "tet meshes are .node/.ele (TetGen), .msh (Gmsh), .vtk (legacy VTK) or .mesh (Medit)");
   }
   if (mesh.tets.empty()) {
     detail::fail(

@@ -14,5 +14,7 @@ TetMesh read_tetgen(const std::filesystem::path& file);
 TetMesh read_gmsh(const std::filesystem::path& file);
 /// Legacy VTK ASCII UNSTRUCTURED_GRID (classic CELLS layout or the 5.x OFFSETS/CONNECTIVITY).
 TetMesh read_vtk(const std::filesystem::path& file);
+/// Medit / INRIA ".mesh" ASCII: Vertices and Tetrahedra (1-based); other sections skipped.
+TetMesh read_medit(const std::filesystem::path& file);
 
 }  // namespace ressort::meshes::detail

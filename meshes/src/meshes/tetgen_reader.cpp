@@ -16,7 +16,7 @@ TetMesh read_tetgen(const std::filesystem::path& file) {
 
   TetMesh mesh;
   TokenReader nodes(node_file, '#');
-  const long long n = nodes.integer("the number of points", 1, big);
+  const long long n = nodes.count("the number of points", 4);
   nodes.integer("the dimension", 3, 3);
   const long long attributes = nodes.integer("the number of point attributes", 0, 1000);
   const long long markers = nodes.integer("the boundary-marker flag", 0, 1);
@@ -34,7 +34,7 @@ TetMesh read_tetgen(const std::filesystem::path& file) {
   }
 
   TokenReader eles(ele_file, '#');
-  const long long m = eles.integer("the number of tetrahedra", 1, big);
+  const long long m = eles.count("the number of tetrahedra", 5);
   const long long per = eles.integer("the nodes per tetrahedron (4 or 10)", 4, 10);
   if (per != 4 && per != 10) eles.fail("nodes per tetrahedron must be 4 or 10");
   const long long region = eles.integer("the number of tetrahedron attributes", 0, 1000);

@@ -1,11 +1,14 @@
 #include "meshes/token_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
+#include "meshes/input_limits.hpp"
 #include "meshes/mesh_file.hpp"
 
 namespace ressort::meshes::detail {
@@ -66,13 +69,20 @@ std::string_view TokenReader::next(std::string_view what) {
 double TokenReader::real(std::string_view what) {
   const std::size_t at = line();
   const std::string token(next(what));
+  if (token.size() > max_number_chars) {
+    detail::fail(name_, at,
+                 std::string(what) + " is " + std::to_string(token.size()) + " characters long: '" +
+                     excerpt(token) + "'",
+                 "a number has at most 64 characters");
+  }
   char* end = nullptr;
   const double value = std::strtod(token.c_str(), &end);
   if (end != token.c_str() + token.size()) {
-    detail::fail(name_, at, "expected " + std::string(what) + ", got '" + token + "'");
+    detail::fail(name_, at, "expected " + std::string(what) + ", got '" + excerpt(token) + "'");
   }
   if (!std::isfinite(value)) {
-    detail::fail(name_, at, std::string(what) + " is not a finite number, got '" + token + "'",
+    detail::fail(name_, at,
+                 std::string(what) + " is not a finite number, got '" + excerpt(token) + "'",
                  "give finite coordinates");
   }
   return value;
@@ -88,14 +98,26 @@ long long TokenReader::integer(std::string_view what, long long min, long long m
   const std::string_view token = next(what);
   long long value = 0;
   if (!parse_integer(token, value)) {
-    detail::fail(
-        name_, at,
-        "expected " + std::string(what) + " (an integer), got '" + std::string(token) + "'");
+    detail::fail(name_, at,
+                 "expected " + std::string(what) + " (an integer), got '" + excerpt(token) + "'");
   }
   if (value < min || value > max) {
     detail::fail(name_, at,
                  std::string(what) + " " + std::to_string(value) + " is out of range [" +
                      std::to_string(min) + ", " + std::to_string(max) + "]");
+  }
+  return value;
+}
+
+long long TokenReader::count(std::string_view what, std::size_t tokens_per_item) {
+  const std::size_t at = line();
+  const long long value = integer(what, 0, std::numeric_limits<int>::max());
+  const std::size_t room = remaining() / std::max<std::size_t>(tokens_per_item, 1);
+  if (static_cast<std::size_t>(value) > room) {
+    detail::fail(name_, at,
+                 std::string(what) + " is " + std::to_string(value) +
+                     ", but the rest of the file holds at most " + std::to_string(room),
+                 "the file is truncated or the count is wrong");
   }
   return value;
 }

@@ -32,6 +32,11 @@ class TokenReader {
   double real(std::string_view what);
   /// The next token as an integer in [min, max].
   long long integer(std::string_view what, long long min, long long max);
+  /// The number of tokens not read yet.
+  std::size_t remaining() const { return tokens_.size() - pos_; }
+  /// The next token as a count of items of at least `tokens_per_item` tokens each: an integer
+  /// from 0 that the tokens left can hold, so a wrong count fails here, before any allocation.
+  long long count(std::string_view what, std::size_t tokens_per_item);
   /// The tokens left on the line of the next token, consumed.
   std::vector<std::string_view> rest_of_line();
   /// The whole text of line `line` (from 1), for headers that are not tokens.

@@ -4,6 +4,7 @@
 // not needed and not read.
 #include <limits>
 
+#include "meshes/input_limits.hpp"
 #include "meshes/mesh_file.hpp"
 #include "meshes/tet_readers.hpp"
 #include "meshes/token_reader.hpp"
@@ -29,7 +30,7 @@ TetMesh read_vtk(const std::filesystem::path& file) {
     detail::fail(in.name(), 3, "is a binary VTK file", "save it as ASCII");
   }
   if (encoding.rfind("ASCII", 0) != 0) {
-    detail::fail(in.name(), 3, "expected ASCII or BINARY, got '" + std::string(encoding) + "'");
+    detail::fail(in.name(), 3, "expected ASCII or BINARY, got '" + excerpt(encoding) + "'");
   }
   in.skip_to_after_line(3);
   if (in.next("DATASET") != "DATASET") in.fail("expected DATASET UNSTRUCTURED_GRID");
@@ -46,7 +47,7 @@ TetMesh read_vtk(const std::filesystem::path& file) {
   while (!in.done() && (!have_points || cells.empty() || types.empty())) {
     const std::string keyword(in.next("a section keyword"));
     if (keyword == "POINTS") {
-      const long long n = in.integer("the number of points", 1, big);
+      const long long n = in.count("the number of points", 3);
       in.next("the point data type");
       mesh.nodes.resize(3, n);
       for (long long i = 0; i < n; ++i) {
@@ -54,7 +55,7 @@ TetMesh read_vtk(const std::filesystem::path& file) {
       }
       have_points = true;
     } else if (keyword == "CELLS") {
-      const long long n = in.integer("the number of cells", 0, big);
+      const long long n = in.count("the number of cells", 1);
       in.integer("the cell list size", 0, std::numeric_limits<long long>::max());
       if (in.peek() == "OFFSETS") {
         // VTK 5.x layout: n offsets, then the connectivity they index.
@@ -85,10 +86,11 @@ TetMesh read_vtk(const std::filesystem::path& file) {
         }
       }
     } else if (keyword == "CELL_TYPES") {
-      const long long n = in.integer("the number of cell types", 0, big);
+      const long long n = in.count("the number of cell types", 1);
       for (long long i = 0; i < n; ++i) types.push_back(in.integer("a cell type", 0, 1000));
     } else {
-      in.fail("unexpected '" + keyword + "' before POINTS, CELLS and CELL_TYPES were read");
+      in.fail("unexpected '" + excerpt(keyword) +
+              "' before POINTS, CELLS and CELL_TYPES were read");
     }
   }
   if (!have_points) in.fail("has no POINTS");

@@ -17,7 +17,7 @@ struct TetMesh {
   int dropped_elements = 0;              ///< elements of other types (points, lines, triangles...)
 };
 
-/// True if `file` has a tet-mesh extension: .node, .ele, .msh or .vtk.
+/// True if `file` has a tet-mesh extension: .node, .ele, .msh, .vtk or .mesh (Medit).
 bool is_tet_mesh_file(const std::filesystem::path& file);
 
 /// Reads a tet mesh, choosing the reader by extension (.node or .ele: the TetGen pair with the
