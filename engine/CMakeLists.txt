@@ -8,6 +8,9 @@ add_library(ressort_engine
   src/guard.cpp
   src/integrator.cpp
   src/stability.cpp
+  src/stability/damped_stable_step.cpp
+  src/stability/linear_network.cpp
+  src/stability/linear_step.cpp
   src/step_status.cpp
   src/world.cpp
   src/dynamics.cpp

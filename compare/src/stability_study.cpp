@@ -32,12 +32,15 @@ State perturbed_start(const scene::Scene& scene) {
   return start;
 }
 
-/// How far a perturbed run drifts from the unperturbed one: the largest distance over the first
-/// tenth of the trial and over its second half (m; velocities count as v / ω_max).
+/// How far a perturbed run drifts from the unperturbed one: the distance at the start, the
+/// largest over the first tenth of the trial, over its second half and over all of it (m;
+/// velocities count as v / ω_max).
 struct GrowthProfile {
   bool finite = false;  // every step of both runs accepted by the guard (finite, |x| < 1e10 m)
+  double start = 0.0;
   double early = 0.0;
   double late = 0.0;
+  double peak = 0.0;
 };
 
 // Two runs of `periods` periods of the fastest mode, 2π/ω_max, at step h: from the scene's
@@ -57,26 +60,32 @@ GrowthProfile profile(const scene::Scene& scene, Integrator integrator, double h
   const auto steps = static_cast<std::int64_t>(std::min(wanted, 2e5));
   // Body by body (read in place, nothing copied per step), in the same order in both worlds.
   const std::vector<BodyId> base_bodies = base.bodies(), perturbed_bodies = perturbed.bodies();
-  GrowthProfile p;
-  for (std::int64_t n = 0; n < steps; ++n) {
-    if (!base.step().ok() || !perturbed.step().ok()) return p;
+  const auto distance = [&] {
     double squared = 0.0;
     for (std::size_t k = 0; k < base_bodies.size(); ++k) {
       const State& a = base.state(base_bodies[k]);
       const State& b = perturbed.state(perturbed_bodies[k]);
       squared += (b.x - a.x).squaredNorm() + (b.v - a.v).squaredNorm() / (omega * omega);
     }
-    const double d = std::sqrt(squared);
+    return std::sqrt(squared);
+  };
+  GrowthProfile p;
+  p.start = distance();
+  for (std::int64_t n = 0; n < steps; ++n) {
+    if (!base.step().ok() || !perturbed.step().ok()) return p;
+    const double d = distance();
     if (10 * n < steps) p.early = std::max(p.early, d);
     if (2 * n >= steps) p.late = std::max(p.late, d);
+    p.peak = std::max(p.peak, d);
   }
   p.finite = true;
   return p;
 }
 
-// Stable means bounded: every state finite and inside |x| < 1e10 m, and the perturbation of the
+// Stable means bounded: every state finite and inside |x| < 1e10 m, the perturbation of the
 // second half of the trial at most 4 times the larger of (a) the largest of its own first tenth
-// and (b) the largest of a reference pair — rk4 at 1/8 of its limit — over the same time.
+// and (b) the largest of a reference pair — rk4 at 1/8 of its limit — over the same time, and
+// (c) the perturbation never more than 100 times the larger of its start and (b).
 // Linear stability is about perturbations (engine/README.md §6), so the growth of a 1e-6
 // perturbation is judged, not the energy of the motion: a scene that starts far from rest (the
 // oscillator at 10% stretch) can blow up within a few steps and then saturate — the particle passes
@@ -84,12 +93,17 @@ GrowthProfile profile(const scene::Scene& scene, Integrator integrator, double h
 // a factor 1e6 to grow before it saturates. (a) admits bounded swings: semi-implicit Euler's swing
 // up to 1/(1 − hω/2) below its limit is reached within a few periods. (b) admits the physical
 // sensitivity of the motion (a buckling or chaotic network separates perturbed runs without
-// being unstable). Just above a limit the perturbation grows geometrically, by orders of
+// being unstable). (c) catches a growth that saturates within the first tenth, which (a) alone
+// takes for a swing: jelly_drop's light corner particles, above their damped limit (§6.1), grow
+// from 1e-6 to 1e-2 m within 50 steps and then flap at a bounded amplitude. A stable scheme's
+// transient amplification stays far below 100 (semi-implicit Euler's 1/√(1 − hω/2) in amplitude
+// is 10 at hω = 1.98). Just above a limit the perturbation grows geometrically, by orders of
 // magnitude over the trial.
 bool stable_at(const scene::Scene& scene, Integrator integrator, double h, double omega,
                int periods, double reference) {
   const GrowthProfile p = profile(scene, integrator, h, omega, periods);
-  return p.finite && p.late <= 4.0 * std::max(p.early, reference);
+  return p.finite && p.late <= 4.0 * std::max(p.early, reference) &&
+         p.peak <= 100.0 * std::max(p.start, reference);
 }
 
 }  // namespace
@@ -99,7 +113,7 @@ const char* stability_label(StabilityFinding finding) {
     case StabilityFinding::limit:
       return "";
     case StabilityFinding::damped_limit:
-      return "no prediction (damped)";
+      return "stable only with damping";
     case StabilityFinding::unconditional:
       return "no limit";
     case StabilityFinding::unstable_at_large_h:
@@ -134,13 +148,15 @@ StabilityRow StabilityStudy::measure(Integrator integrator) const {
   const double omega = omega_.power_iteration;
   StabilityRow row;
   row.integrator = integrator;
-  row.predicted = stable_step(integrator, omega);
+  row.undamped = stable_step(integrator, omega);
+  row.predicted = damped_stable_step(scene.model, scene.initial.x, integrator, omega);
   const double leapfrog_limit = 2.0 / omega;
   if (row.predicted && std::isinf(*row.predicted)) {
     // Implicit Euler: no limit to find. Check the largest step of the study, 100× leapfrog's,
     // over 100 steps with the blow-up guard (finite, bounded, energy never 10× its scale above
     // the start): a trial of a few fast periods would be a step or two at such an h.
     row.predicted.reset();
+    row.undamped.reset();
     const double h = 100.0 * leapfrog_limit;
     WorldSettings settings = scene.settings;
     settings.integrator = integrator;
@@ -163,7 +179,7 @@ StabilityRow StabilityStudy::measure(Integrator integrator) const {
   const bool damped =
       model.viscous_drag > 0.0 || std::any_of(model.springs.begin(), model.springs.end(),
                                               [](const Spring& sp) { return sp.damping > 0.0; });
-  if (!row.predicted && !damped) {
+  if (!row.undamped && !damped) {
     // Explicit Euler, RK2 and Taylor-2 multiply an undamped mode's energy by 1 + y² or
     // 1 + y⁴/4 every step (engine/README.md §4): there is no step to find, only growth too slow
     // to see at small h within a finite trial.
@@ -171,7 +187,8 @@ StabilityRow StabilityStudy::measure(Integrator integrator) const {
     row.note = "unstable at every h: undamped springs gain energy every step (engine/README.md §4)";
     return row;
   }
-  const double guess = row.predicted.value_or(leapfrog_limit);
+  const double guess =
+      row.predicted && std::isfinite(*row.predicted) ? *row.predicted : leapfrog_limit;
   double lo = guess / 4.0, hi = guess * 4.0;
   int tries = 0;
   while (!stable_at(scene, integrator, lo, omega, periods_, reference_) && ++tries < 6) lo /= 4.0;
@@ -184,6 +201,7 @@ StabilityRow StabilityStudy::measure(Integrator integrator) const {
   while (stable_at(scene, integrator, hi, omega, periods_, reference_) && ++tries < 6) hi *= 4.0;
   if (tries == 6) {
     row.measured = hi;
+    row.predicted.reset();  // the damped search's own "no limit" is +∞
     row.finding = StabilityFinding::no_limit_found;
     row.note = detail::format("stable at every h tried (up to %.3g s)", hi);
     return row;
@@ -193,11 +211,12 @@ StabilityRow StabilityStudy::measure(Integrator integrator) const {
     (stable_at(scene, integrator, mid, omega, periods_, reference_) ? lo : hi) = mid;
   }
   row.measured = lo;
-  if (!row.predicted) {
+  row.unstable = hi;
+  if (!row.undamped) {
     row.finding = StabilityFinding::damped_limit;
     row.note = "stable only thanks to the scene's damping";
   }
-  if (row.predicted && damped) row.note = "the prediction ignores the scene's damping";
+  if (row.predicted && std::isinf(*row.predicted)) row.predicted.reset();
   return row;
 }
 

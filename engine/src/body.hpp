@@ -4,6 +4,7 @@
 // "World API").
 
 #include <Eigen/Geometry>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -112,6 +113,8 @@ struct Body {
   std::vector<DrivenPin> driven;
   Eigen::Matrix3Xd initial_x;       // where ω_max is linearized
   mutable double omega_max = -1.0;  // rad/s, −1 until computed
+  // The damped stable step per integrator (damped_stable_step at initial_x), s, once computed.
+  mutable std::map<Integrator, std::optional<double>> stable_dt;
   // Contacts of the last step; support forces computed on demand from `next` (the state before).
   std::vector<char> touched;
   int contacts = 0;

@@ -76,24 +76,37 @@ GuardVerdict BlowUpGuard::check(const Model& model, const State& state) const {
 
 using detail::format;
 
-std::string stability_advice(Integrator integrator, double omega_max, double dt) {
+std::string stability_advice(Integrator integrator, double omega_max, std::optional<double> stable,
+                             double dt) {
   const std::string name(integrator_name(integrator));
-  const std::optional<double> stable = stable_step(integrator, omega_max);
   if (stable && std::isinf(*stable)) {
     return format(
         "%s has no step limit here (omega_max = %.6g rad/s); reduce dt or check the scene",
         name.c_str(), omega_max);
   }
-  if (stable) {
+  if (stable && *stable < dt) {
     return format(
         "the largest stable step for %s is %.6g s (omega_max = %.6g rad/s), dt was %.6g s",
         name.c_str(), *stable, omega_max, dt);
   }
-  // Explicit Euler and the RK2 family amplify every undamped mode (engine/README.md).
+  if (stable) {
+    // The step was inside the predicted range: what the linearization at the initial state
+    // leaves out (contacts, large deformations, §6.1) made it unstable, so the prediction is no
+    // advice here.
+    return format(
+        "dt = %.6g s was below the largest stable step predicted for %s, %.6g s (omega_max = "
+        "%.6g rad/s, linearized at the initial state), which did not hold here; use dt < %.6g s",
+        dt, name.c_str(), *stable, omega_max, 0.5 * dt);
+  }
+  // Explicit Euler and the RK2 family amplify every undamped mode (engine/README.md §4).
   return format(
       "%s has no stable step on undamped springs (omega_max = %.6g rad/s); use "
       "semi-implicit-euler or leapfrog with dt < %.6g s, or implicit-euler",
       name.c_str(), omega_max, omega_max > 0.0 ? 2.0 / omega_max : INFINITY);
+}
+
+std::string stability_advice(Integrator integrator, double omega_max, double dt) {
+  return stability_advice(integrator, omega_max, stable_step(integrator, omega_max), dt);
 }
 
 }  // namespace ressort

@@ -27,7 +27,7 @@ std::string StepStatus::message() const {
   }
   return format("unstable at step %lld (t = %.6g s) with %s: %s; %s", static_cast<long long>(step),
                 t, name.c_str(), cause.c_str(),
-                stability_advice(integrator, omega_max, dt).c_str());
+                stability_advice(integrator, omega_max, stable_dt, dt).c_str());
 }
 
 }  // namespace ressort

@@ -304,7 +304,11 @@ struct World::Impl {
     s.energy = v.energy;
     s.initial_energy = b.guard.reference_energy();
     s.omega_max = omega_of(b);
-    s.stable_dt = stable_step(settings.integrator, s.omega_max);
+    // The advice includes the damping (engine/README.md §6.1), once per body and integrator.
+    auto [it, added] = b.stable_dt.try_emplace(settings.integrator);
+    if (added)
+      it->second = damped_stable_step(*b.model, b.initial_x, settings.integrator, s.omega_max);
+    s.stable_dt = it->second;
     return s;
   }
   double omega_of(const Body& b) const {

@@ -4,6 +4,7 @@ add_executable(engine_tests
   free_fall_test.cpp
   oscillator_test.cpp
   stability_test.cpp
+  damped_stable_step_test.cpp
   damped_oscillator_test.cpp
   kepler_test.cpp
   hanging_chain_test.cpp

@@ -20,6 +20,18 @@ target_compile_definitions(extreme_study_tests PRIVATE
 add_dependencies(extreme_study_tests ressort)
 gtest_discover_tests(extreme_study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long)
 
+# The damped stable-step prediction against the stability study (three damped scenes within 5%,
+# and every shipped and extreme scene) and a damped jelly at 0.9x and 1.1x of it: label `long`
+# (about 1.5 min and 10 min in release).
+add_executable(stability_prediction_tests damped_stability_test.cpp
+                                          stability_prediction_scenes_test.cpp)
+target_link_libraries(stability_prediction_tests PRIVATE GTest::gtest_main ressort_warnings)
+target_compile_definitions(stability_prediction_tests PRIVATE
+  RESSORT_CLI="$<TARGET_FILE:ressort>"
+  RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
+add_dependencies(stability_prediction_tests ressort)
+gtest_discover_tests(stability_prediction_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long)
+
 # `ressort info` on mesh and scene files, and `ressort run --export-frames`.
 add_executable(info_command_tests info_command_test.cpp export_frames_test.cpp)
 target_link_libraries(info_command_tests PRIVATE GTest::gtest_main ressort_warnings)

@@ -17,7 +17,9 @@ using namespace ressort_cli_test;
 /// stability.csv rows by integrator name: the fields after the scene column.
 std::map<std::string, std::vector<std::string>> read_study(const fs::path& csv) {
   const std::vector<std::string> lines = read_lines(csv);
-  EXPECT_EQ(lines.at(0), "scene,integrator,omega_max,dt_predicted,dt_measured,ratio,note");
+  EXPECT_EQ(lines.at(0),
+            "scene,integrator,omega_max,dt_undamped,dt_predicted,dt_measured,dt_unstable,ratio,"
+            "note");
   std::map<std::string, std::vector<std::string>> rows;
   for (std::size_t k = 1; k < lines.size(); ++k) {
     std::vector<std::string> f = split(lines[k], ',');
@@ -33,14 +35,15 @@ void expect_study_matches_theory(const fs::path& csv) {
   // prediction is right; 3% is the bound.
   for (const char* name : {"semi-implicit-euler", "leapfrog", "stormer-verlet", "rk4"}) {
     const auto& f = rows.at(name);
-    ASSERT_FALSE(f.at(5).empty()) << name;
-    EXPECT_NEAR(std::stod(f.at(5)), 1.0, 0.03) << name;
+    ASSERT_FALSE(f.at(7).empty()) << name;
+    EXPECT_NEAR(std::stod(f.at(7)), 1.0, 0.03) << name;
+    EXPECT_EQ(f.at(3), f.at(4)) << name;  // undamped: the damped prediction is §4's
   }
   for (const char* name : {"explicit-euler", "midpoint", "heun", "taylor2"}) {
-    EXPECT_TRUE(rows.at(name).at(4).empty()) << name;
-    EXPECT_NE(rows.at(name).at(6).find("unstable at every h"), std::string::npos) << name;
+    EXPECT_TRUE(rows.at(name).at(5).empty()) << name;
+    EXPECT_NE(rows.at(name).at(8).find("unstable at every h"), std::string::npos) << name;
   }
-  EXPECT_NE(rows.at("implicit-euler").at(6).find("stable at 100x the leapfrog limit"),
+  EXPECT_NE(rows.at("implicit-euler").at(8).find("stable at 100x the leapfrog limit"),
             std::string::npos);
 }
 

@@ -79,7 +79,10 @@ struct Facts {
   int triangles = 0, tets = 0, lattice_cells = 0;
   double area = 0.0, volume = 0.0;  ///< m², m³
   OmegaMax omega;                   ///< rad/s
-  std::vector<BodyFacts> bodies;    ///< a scene's bodies (the facts above are their totals)
+  /// Largest stable step of each explicit integrator (explicit_integrators() order), s, with
+  /// the damping (damped_stable_step, engine/README.md §6.1); none: unstable at every h.
+  std::vector<std::optional<double>> dt_max;
+  std::vector<BodyFacts> bodies;  ///< a scene's bodies (the facts above are their totals)
 };
 
 /// Connected components of the particles through the springs (an unconnected particle is one).
@@ -103,7 +106,9 @@ int components(const Model& model) {
   return count;
 }
 
-/// The facts every network has: counts, mass, box, components, ω_max.
+std::vector<Integrator> explicit_integrators();
+
+/// The facts every network has: counts, mass, box, components, ω_max and the stable steps.
 void fill_model(Facts& facts, const Model& model, const Eigen::Matrix3Xd& x, int iterations) {
   facts.particles = model.size();
   for (int i = 0; i < model.size(); ++i) facts.pinned += model.is_pinned(i) ? 1 : 0;
@@ -115,6 +120,8 @@ void fill_model(Facts& facts, const Model& model, const Eigen::Matrix3Xd& x, int
   }
   facts.components = components(model);
   facts.omega = estimate_omega_max(model, x, iterations);
+  for (const Integrator i : explicit_integrators())
+    facts.dt_max.push_back(damped_stable_step(model, x, i, facts.omega.power_iteration));
 }
 
 meshes::NetworkOptions network_options(const InfoOptions& o) {
@@ -301,17 +308,21 @@ void print_json(const Facts& f) {
   }
   s += fmt::format("\"tets\": {}, \"lattice_cells\": {}, \"area\": {}, \"volume\": {}, ", f.tets,
                    f.lattice_cells, json_number(f.area), json_number(f.volume));
-  s += fmt::format(
-      "\"omega_max\": {}, \"omega_max_bound\": {}, \"omega_max_iterations\": {}, \"dt_max\": {{",
-      json_number(f.omega.power_iteration), json_number(f.omega.bound), f.omega.iterations);
-  bool first = true;
-  for (const Integrator i : explicit_integrators()) {
-    const std::optional<double> dt = stable_step(i, f.omega.power_iteration);
-    s += fmt::format("{}\"{}\": {}", first ? "" : ", ", integrator_name(i),
-                     dt ? json_number(*dt) : "null");
-    first = false;
+  s += fmt::format("\"omega_max\": {}, \"omega_max_bound\": {}, \"omega_max_iterations\": {}, ",
+                   json_number(f.omega.power_iteration), json_number(f.omega.bound),
+                   f.omega.iterations);
+  // dt_max with the damping (the prediction the guard and run use), dt_max_undamped from ω_max.
+  const std::vector<Integrator> schemes = explicit_integrators();
+  for (const bool damped : {true, false}) {
+    s += damped ? "\"dt_max\": {" : ", \"dt_max_undamped\": {";
+    for (std::size_t k = 0; k < schemes.size(); ++k) {
+      const std::optional<double> dt =
+          damped ? f.dt_max[k] : stable_step(schemes[k], f.omega.power_iteration);
+      s += fmt::format("{}\"{}\": {}", k == 0 ? "" : ", ", integrator_name(schemes[k]),
+                       dt ? json_number(*dt) : "null");
+    }
+    s += "}";
   }
-  s += "}";
   // A scene's bodies last, so that the first "particles", "springs", ... are the totals.
   if (f.from_scene) {
     s += ", \"bodies\": [";
@@ -377,12 +388,16 @@ void print_text(const Facts& f) {
       "omega_max    {:.6g} rad/s (power iteration on M^-1 K at rest, {} iterations); bound {:.6g} "
       "rad/s\n",
       f.omega.power_iteration, f.omega.iterations, f.omega.bound);
-  fmt::print("dt_max       largest stable step from omega_max:\n");
-  for (const Integrator i : explicit_integrators()) {
-    const std::optional<double> dt = stable_step(i, f.omega.power_iteration);
-    fmt::print(
-        "             {:<20} {}\n", integrator_name(i),
-        dt ? fmt::format("{:.6g} s", *dt) : "none (grows at every step size without damping)");
+  fmt::print(
+      "dt_max       largest stable step with the damping (engine/README.md 6.1); without it, "
+      "from omega_max:\n");
+  const std::vector<Integrator> schemes = explicit_integrators();
+  for (std::size_t k = 0; k < schemes.size(); ++k) {
+    const std::optional<double> undamped = stable_step(schemes[k], f.omega.power_iteration);
+    fmt::print("             {:<20} {:<12} undamped {}\n", integrator_name(schemes[k]),
+               f.dt_max[k] ? fmt::format("{:.6g} s", *f.dt_max[k]) : "none",
+               undamped ? fmt::format("{:.6g} s", *undamped)
+                        : "none (grows at every step size without damping)");
   }
   // A scene's bodies, in file order: the lines above are their totals.
   if (f.from_scene) {

@@ -234,13 +234,14 @@ void print_summary(const scene::Scene& scene, const World& world, const RunResul
 }
 
 /// Warns on stderr, before the run starts, when dt exceeds the stable step predicted for the
-/// chosen integrator from ω_max (engine/README.md §6; the largest of the bodies'). The run still
-/// goes ahead: the guard stops it if it does blow up.
+/// chosen integrator with the scene's damping (engine/README.md §6.1; all bodies together). The
+/// run still goes ahead: the guard stops it if it does blow up.
 void warn_if_unstable(const scene::Scene& scene, const World& world) {
   const WorldSettings& s = world.settings();
   if (scene.model.springs.empty() && !scene.model.gravitation) return;
   const double omega = scene::scene_omega_max(scene, world);
-  const std::optional<double> limit = stable_step(s.integrator, omega);
+  const std::optional<double> limit =
+      damped_stable_step(scene.model, scene.initial.x, s.integrator, omega);
   if (!limit || std::isinf(*limit) || s.dt <= *limit) return;
   std::cerr << fmt::format(
       "ressort: warning: dt = {:g} s exceeds the largest stable step of {}, {:.6g} s (omega_max = "

@@ -140,28 +140,33 @@ int stability_command(const StabilityOptions& options) {
   fmt::print(
       "scene {}: omega_max = {:.6g} rad/s (power iteration, {} iterations), bound {:.6g} rad/s\n",
       scene->name, omega.power_iteration, omega.iterations, omega.bound);
-  fmt::print("{:<20} {:>14} {:>14} {:>8}  {}\n", "integrator", "dt_predicted", "dt_measured",
-             "ratio", "note");
+  // dt_predicted includes the damping (engine/README.md §6.1), dt_undamped is from ω_max alone;
+  // ratio = dt_measured / dt_predicted.
+  fmt::print("{:<20} {:>14} {:>14} {:>14} {:>8}  {}\n", "integrator", "dt_undamped", "dt_predicted",
+             "dt_measured", "ratio", "note");
   for (const Integrator integrator : integrators) {
     compare::StabilityRow row = study->measure(integrator);
     const std::string ratio =
         row.predicted && row.measured ? fmt::format("{:.4f}", *row.measured / *row.predicted) : "";
-    fmt::print("{:<20} {:>14} {:>14} {:>8}  {}\n", integrator_name(integrator),
-               number(row.predicted), number(row.measured), ratio, row.note);
+    fmt::print("{:<20} {:>14} {:>14} {:>14} {:>8}  {}\n", integrator_name(integrator),
+               number(row.undamped), number(row.predicted), number(row.measured), ratio, row.note);
     rows.push_back(std::move(row));
   }
 
   try {
     std::filesystem::create_directories(out);
     PartialFile csv(out / "stability.csv");
-    csv.write("scene,integrator,omega_max,dt_predicted,dt_measured,ratio,note\n");
+    csv.write(
+        "scene,integrator,omega_max,dt_undamped,dt_predicted,dt_measured,dt_unstable,ratio,"
+        "note\n");
     for (const compare::StabilityRow& row : rows) {
       const std::string ratio = row.predicted && row.measured
                                     ? fmt::format("{:.9g}", *row.measured / *row.predicted)
                                     : "";
-      csv.write(fmt::format("{},{},{:.9g},{},{},{},\"{}\"\n", scene->name,
+      csv.write(fmt::format("{},{},{:.9g},{},{},{},{},{},\"{}\"\n", scene->name,
                             integrator_name(row.integrator), omega.power_iteration,
-                            number(row.predicted), number(row.measured), ratio, row.note));
+                            number(row.undamped), number(row.predicted), number(row.measured),
+                            number(row.unstable), ratio, row.note));
     }
     csv.commit();
   } catch (const std::exception& e) {

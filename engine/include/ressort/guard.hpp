@@ -72,9 +72,16 @@ class BlowUpGuard {
   double energy_scale_ = 0.0;
 };
 
-/// The stability advice the guard gives, one clause: the largest stable step for `integrator`
-/// at ω_max (rad/s) compared with the step used, dt (s), or what to use instead when the scheme
-/// has no stable step on undamped springs (stable_step() in stability.hpp).
+/// The stability advice the guard gives after a refused step, one clause: the largest stable
+/// step `stable_dt` for `integrator` (s; damped_stable_step in stability.hpp; +∞: none; nothing:
+/// unstable at every h) compared with the step used, dt (s), with ω_max (rad/s) for scale. It
+/// never advises a step at or above the one that just failed: when dt was inside the predicted
+/// range, the prediction (a linearization at the initial state) did not hold, and the advice is
+/// half of dt.
+std::string stability_advice(Integrator integrator, double omega_max,
+                             std::optional<double> stable_dt, double dt);
+
+/// The same advice with the undamped prediction stable_step(integrator, omega_max).
 std::string stability_advice(Integrator integrator, double omega_max, double dt);
 
 }  // namespace ressort

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The largest angular frequency of a network and the stable step it allows (engine/README.md §6).
+/// The largest angular frequency of a network and the stable step it allows, without and with
+/// damping (engine/README.md §6, §6.1).
 
 #include <optional>
 
@@ -26,5 +27,16 @@ OmegaMax estimate_omega_max(const Model& model, const Eigen::Matrix3Xd& x,
 /// nothing for explicit Euler, midpoint, Heun and taylor2, which grow at every h on undamped
 /// springs (engine/README.md §4).
 std::optional<double> stable_step(Integrator integrator, double omega);
+
+/// Largest stable step for `integrator` on the network of `model` linearized at positions `x`
+/// (3×N, m) with its damping — the springs' dashpots along their axis and the viscous drag —
+/// together with its stiffness, s (engine/README.md §6.1): the largest h, to 0.5%, at which the
+/// spectral radius of the scheme's one-step map is at most 1, by power iteration on that map and
+/// bisection on h. +∞ for implicit Euler; nothing when the scheme is unstable at every h (explicit
+/// Euler, midpoint, Heun and taylor2 on undamped springs). Without any damping it is
+/// stable_step(integrator, omega_max), exact there (§4); `omega_max` (rad/s) is ω_max at x
+/// (estimate_omega_max), used as the search's starting point and scale.
+std::optional<double> damped_stable_step(const Model& model, const Eigen::Matrix3Xd& x,
+                                         Integrator integrator, double omega_max);
 
 }  // namespace ressort

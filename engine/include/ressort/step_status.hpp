@@ -20,11 +20,13 @@ struct StepStatus {
   Integrator integrator = Integrator::semi_implicit_euler;  ///< integrator that failed
   double dt = 0.0;                                          ///< step size used, s
   int particle = -1;                                        ///< first offending particle, or −1
-  double max_coordinate = 1e10;     ///< the guard's bound on |x|, m (GuardSettings::max_coordinate)
-  double energy = 0.0;              ///< total energy the refused step reached, J
-  double initial_energy = 0.0;      ///< total energy at the start, J
-  double omega_max = 0.0;           ///< ω_max of the network at its initial state, rad/s
-  std::optional<double> stable_dt;  ///< largest stable step for `integrator`, s, if any
+  double max_coordinate = 1e10;  ///< the guard's bound on |x|, m (GuardSettings::max_coordinate)
+  double energy = 0.0;           ///< total energy the refused step reached, J
+  double initial_energy = 0.0;   ///< total energy at the start, J
+  double omega_max = 0.0;        ///< ω_max of the network at its initial state, rad/s
+  /// Largest stable step for `integrator` with the network's damping (damped_stable_step at the
+  /// initial state, engine/README.md §6.1), s; +∞ for implicit Euler; none if unstable at every h.
+  std::optional<double> stable_dt;
 
   /// True if the step was accepted.
   bool ok() const { return outcome == StepOutcome::ok; }

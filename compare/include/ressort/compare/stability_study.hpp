@@ -1,9 +1,9 @@
 #pragma once
 /// \file
 /// The stability study of one scene (compare/README.md §12): each integrator's largest stable step,
-/// measured by bisection on the growth of a small perturbation, next to the limit predicted
-/// from ω_max. `ressort stability` prints and writes it; the work-precision sweep (sweep.hpp)
-/// is its neighbour.
+/// measured by bisection on the growth of a small perturbation, next to the limits predicted
+/// from ω_max alone and with the damping (engine/README.md §6, §6.1). `ressort stability` prints
+/// and writes it; the work-precision sweep (sweep.hpp) is its neighbour.
 
 #include <optional>
 #include <string>
@@ -26,15 +26,18 @@ enum class StabilityFinding {
 };
 
 /// The finding in a few words, for the plot where a number is missing: "" for `limit`, else
-/// "no prediction (damped)", "no limit", "unstable at large h", "unstable at every h",
+/// "stable only with damping", "no limit", "unstable at large h", "unstable at every h",
 /// "unstable at every h tried" or "no limit found".
 const char* stability_label(StabilityFinding finding);
 
 /// One row of stability.csv.
 struct StabilityRow {
   Integrator integrator = Integrator::semi_implicit_euler;  ///< the scheme
-  std::optional<double> predicted;                     ///< s; none for a scheme without a limit
-  std::optional<double> measured;                      ///< s; the largest step found stable
+  /// s, with the damping (damped_stable_step); none for a scheme without a limit
+  std::optional<double> predicted;
+  std::optional<double> undamped;  ///< s, from ω_max alone (stable_step); none without a limit
+  std::optional<double> measured;  ///< s; the largest step found stable
+  std::optional<double> unstable;  ///< s; the smallest step found unstable (≤ 1.01 × measured)
   StabilityFinding finding = StabilityFinding::limit;  ///< what was found
   std::string note;  ///< one line about the finding (may be empty)
 };
@@ -52,7 +55,7 @@ class StabilityStudy {
 
   /// ω_max of the scene's initial state, rad/s.
   const OmegaMax& omega() const { return omega_; }
-  /// The scheme's largest stable step, measured, and the one predicted from ω_max.
+  /// The scheme's largest stable step, measured, and the ones predicted with and without damping.
   StabilityRow measure(Integrator integrator) const;
 
  private:
