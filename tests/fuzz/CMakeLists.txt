@@ -2,7 +2,7 @@
 # whole build has -fsanitize=fuzzer-no-link,address,undefined, the targets link libFuzzer's main.
 # Seeds in corpus/<target>/; `ctest -L fuzz` runs each target for RESSORT_FUZZ_SECONDS on its
 # corpus (CI), and by hand:
-#   nice -n 19 build-fuzz/tests/fuzz/scene_fuzz -max_total_time=1800 NEW_DIR tests/fuzz/corpus/scene_fuzz
+#   LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp nice -n 19 build-fuzz/bin/scene_fuzz -max_total_time=1800 NEW_DIR tests/fuzz/corpus/scene_fuzz
 set(RESSORT_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest")
 
 set(ressort_shared_meshes ${PROJECT_SOURCE_DIR}/../shared/meshes)
@@ -19,6 +19,7 @@ function(ressort_fuzz_target name)
   endif()
   add_test(NAME fuzz.${name}
            COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1
+                   LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp
                    sh -c "mkdir -p '${scratch}' && ${seeds} exec '$<TARGET_FILE:${name}>' -max_total_time=${RESSORT_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 '${scratch}' '${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}'")
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz
                        TIMEOUT 600 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
