@@ -1,12 +1,12 @@
 // What collisions within a cloth cost per step (engine/README.md, "Collisions between bodies"):
 // an n×n cloth of 1 m folded in half onto itself on a floor — every vertex of the upper layer in
 // proximity contact with the lower one — stepped with self-collision on and off. The difference
-// is the collision handling's cost, reported per particle and as a multiple of the step without.
-// 32² and 64² only: the 128² fold blows up at its crease within 12 ms of simulated time, with or
-// without collisions and at h = 5e-5 s or 2.5e-5 s (before its layers touch), so it measures
-// nothing yet (engine/README.md §15, "Cost").
+// is the collision handling's cost, reported per particle and as a multiple of the step without;
+// 32², 64² and 128² show how it grows with the particle count.
 // Run: build/bin/collision_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
+
+#include <cmath>
 
 #include "ressort/ressort.hpp"
 #include "world_fixtures.hpp"
@@ -19,8 +19,12 @@ using Eigen::Vector3d;
 // The cloth of world_fixtures.hpp (structural, shear and bending springs), k = 100 N/m,
 // c = 0.05 N·s/m, 0.1 kg, folded along x = 0: the half at x > 0 is mirrored over the half at
 // x < 0, 2.05 thicknesses above it (thickness: a quarter of the spacing; a tighter crease would
-// make its edges shorter than twice the thickness, which add_body refuses), on the floor y = 0;
-// stepped 0.05 s so that the upper layer has come to rest on the lower one before timing.
+// make its edges shorter than twice the thickness, which add_body refuses), on the floor y = 0.
+// Its springs are at rest in the landed shape, the layers one thickness apart, so that the
+// crease does not throw the upper layer back up; stepped 1.3 times the fall time of the gap
+// before timing, so that the upper layer rests on the lower one, every vertex in proximity. One
+// step for every n, h = 2e-5 s: below the damped stable step of the 128² cloth, 2.35e-5 s (its
+// particles of 6 mg make c/m = 8,200 /s; engine/README.md §6.1).
 World folded_cloth(int n, bool collide) {
   BodyDef cloth = test::cloth_def(n, 1.0, 0.0, 100.0, 0.05);
   const double spacing = 1.0 / (n - 1), thickness = 0.25 * spacing;
@@ -31,20 +35,21 @@ World folded_cloth(int n, bool collide) {
     else
       p.y() = 0.5 * thickness;
   }
-  // Springs at rest in the folded shape: the crease is not a load (at 128² its springs, strained
-  // from their flat lengths, would throw the cloth apart in a few steps).
-  for (Spring& sp : cloth.springs)
-    sp.rest_length = (cloth.positions.col(sp.j) - cloth.positions.col(sp.i)).norm();
+  Eigen::Matrix3Xd landed = cloth.positions;
+  for (int i = 0; i < cloth.size(); ++i)
+    if (landed(1, i) > thickness) landed(1, i) = 1.5 * thickness;
+  for (Spring& sp : cloth.springs) sp.rest_length = (landed.col(sp.j) - landed.col(sp.i)).norm();
   cloth.collision.self = collide;
   cloth.collision.thickness = thickness;
   cloth.collision.surface = {0.3, 0.2, 0.0};
   WorldSettings s;
   s.integrator = Integrator::semi_implicit_euler;
-  s.dt = 5e-5;
+  s.dt = 2e-5;
   World world(s, Vector3d(0, -9.81, 0));
   world.add_collider(Collider{Plane{}, Surface{0.5, 0.4, 0.0}, Vector3d::Zero()});
   world.add_body(cloth);
-  for (int k = 0; k < 1000; ++k) world.step();
+  const double fall = std::sqrt(2.0 * 1.05 * thickness / 9.81);  // s
+  for (int k = 0; k < static_cast<int>(1.3 * fall / s.dt); ++k) world.step();
   return world;
 }
 
@@ -70,8 +75,16 @@ void BM_Folded(benchmark::State& st, bool collide) {
   }
 }
 
-BENCHMARK_CAPTURE(BM_Folded, self_collision, true)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_Folded, no_collision, false)->Arg(32)->Arg(64)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Folded, self_collision, true)
+    ->Arg(32)
+    ->Arg(64)
+    ->Arg(128)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Folded, no_collision, false)
+    ->Arg(32)
+    ->Arg(64)
+    ->Arg(128)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

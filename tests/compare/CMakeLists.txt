@@ -20,11 +20,16 @@ target_compile_definitions(compare_tests PRIVATE
 add_dependencies(compare_tests ressort)
 gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
-# A cloth folding onto itself, checked by the exact intersection count every 10 ms: about a
-# minute in release, many under the sanitizers, so labelled `long` (the asan test preset leaves
-# those out; the collision code runs there through body_contact_test.cpp).
-add_executable(compare_long_tests cloth_fold_test.cpp)
+# A cloth folding onto itself, checked by the exact intersection count every 10 ms, and the
+# colliding scenes through `ressort compare` in both engines: minutes in release, many more under
+# the sanitizers, so labelled `long` (the asan test preset leaves those out; the collision code
+# runs there through body_contact_test.cpp).
+add_executable(compare_long_tests cloth_fold_test.cpp colliding_scenes_test.cpp)
 target_include_directories(compare_long_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                       ${PROJECT_SOURCE_DIR}/tests/engine)
 target_link_libraries(compare_long_tests PRIVATE ressort::compare GTest::gtest_main ressort_warnings)
+target_compile_definitions(compare_long_tests PRIVATE
+  RESSORT_CLI="$<TARGET_FILE:ressort>"
+  RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
+add_dependencies(compare_long_tests ressort)
 gtest_discover_tests(compare_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 900)

@@ -75,7 +75,7 @@ CollisionReport CollisionSolver::solve(std::span<const CollisionBody> bodies, do
       const Eigen::Index g = particle_offset_[b] + j;
       if (u_.col(g) == u0_.col(g)) continue;
       body.end->x.col(j) = body.start->x.col(j) + h * u_.col(g);
-      body.end->v.col(j) += u_.col(g) - u0_.col(g);
+      body.end->v.col(j) += u_.col(g) - w_.col(g) - u0_.col(g);
       (*body.touched)[static_cast<std::size_t>(j)] = 1;
     }
   }
@@ -130,6 +130,7 @@ void CollisionSolver::gather(std::span<const CollisionBody> bodies, double h) {
       surfaces_[b * n + c] = combine(body.settings->surface, bodies_[c].settings->surface);
   }
   u0_ = u_;
+  w_.setZero(3, particles);
 }
 
 Eigen::Vector3d CollisionSolver::vertex_velocity(int v, const Eigen::Matrix3Xd& u) const {
@@ -299,13 +300,17 @@ Eigen::Vector3d CollisionSolver::relative(const Stencil& s,
 }
 
 bool CollisionSolver::respond(const Stencil& s, const Eigen::Vector3d& n, double vn_target,
-                              double vn0, const Surface& surface) {
+                              double vn0, const Surface& surface, double recovery) {
   const Eigen::Vector3d v = relative(s, u_);
   const double vn = v.dot(n);
   // Restitution from the approach speed at the start of the step, as on the supports.
   const double target = vn0 < 0.0 ? std::max(vn_target, -surface.restitution * vn0) : vn_target;
-  const double dn = target - vn;  // Δv_n > 0
-  if (!(dn > 0.0)) return false;
+  const double total = target + recovery - vn;  // Δv_n of the path, > 0
+  if (!(total > 0.0)) return false;
+  // The velocity's share; the rest (recovery) moves the positions only, so that a pair held
+  // inside the thickness is pushed back out without being thrown apart: kept in the velocity,
+  // it would make resting contact chatter at ζ (thickness − d) / h (engine/README.md §15).
+  const double dn = std::clamp(target - vn, 0.0, total);
   double K = 0.0;
   for (int k = 0; k < s.size; ++k) {
     const double a = s.alpha[static_cast<std::size_t>(k)];
@@ -321,20 +326,15 @@ bool CollisionSolver::respond(const Stencil& s, const Eigen::Vector3d& n, double
   } else {
     dv -= (surface.dynamic_friction * dn / speed_t) * vt;
   }
-  const Eigen::Vector3d P = dv / K;  // impulse per unit mass-weight
+  const Eigen::Vector3d P = dv / K;                  // impulse per unit mass-weight
+  const Eigen::Vector3d W = ((total - dn) / K) * n;  // its position-only share
   for (int k = 0; k < s.size; ++k) {
     const int p = s.particle[static_cast<std::size_t>(k)];
-    u_.col(p) += (s.alpha[static_cast<std::size_t>(k)] * inv_mass_[p]) * P;
+    const double a = s.alpha[static_cast<std::size_t>(k)] * inv_mass_[p];
+    u_.col(p) += a * (P + W);
+    w_.col(p) += a * W;
   }
   return true;
-}
-
-// The normal speed that ends a proximity pair where it should: a pair arriving from beyond the
-// thickness stops at it; a pair closer than the thickness recovers ζ of the gap per step (not all
-// at once, which would throw it apart).
-double CollisionSolver::proximity_target(double distance, double thickness, double h) {
-  return distance >= thickness ? (thickness - distance) / h
-                               : kProximityFraction * (thickness - distance) / h;
 }
 
 CollisionSolver::Closest CollisionSolver::closest(const std::array<Eigen::Vector3d, 4>& y,
@@ -361,8 +361,12 @@ bool CollisionSolver::pair(Pass pass, const std::array<int, 4>& points, int body
     const Stencil s = stencil(points, c.beta);
     const double vn = relative(s, u_).dot(c.normal);
     if (c.distance + h * vn >= thickness) return false;  // ends the step far enough apart
-    return respond(s, c.normal, proximity_target(c.distance, thickness, h),
-                   relative(s, v0_).dot(c.normal), surface);
+    // A pair arriving from beyond the thickness stops at it; one closer than the thickness
+    // stops approaching and recovers ζ of the gap per step (not all at once, which would throw
+    // it apart), in its positions only.
+    const double gap = thickness - c.distance;
+    return respond(s, c.normal, gap > 0.0 ? 0.0 : gap / h, relative(s, v0_).dot(c.normal), surface,
+                   gap > 0.0 ? kProximityFraction * gap / h : 0.0);
   }
 
   // Continuous detection. First a bound: every point of a primitive moves by at most the largest
@@ -438,6 +442,7 @@ void CollisionSolver::merge_zones() {
   // moves with the pin: its mass is infinite). Singletons are left as they are.
   const Eigen::Index n = u_.cols();
   zone_momentum_.setZero(3, n);
+  zone_recovery_.setZero(3, n);
   zone_mass_.setZero(n);
   zone_pin_.assign(static_cast<std::size_t>(n), -1);
   zone_count_.assign(static_cast<std::size_t>(n), 0);
@@ -450,6 +455,7 @@ void CollisionSolver::merge_zones() {
       continue;
     }
     zone_momentum_.col(r) += u_.col(p) / inv_mass_[p];
+    zone_recovery_.col(r) += w_.col(p) / inv_mass_[p];
     zone_mass_[r] += 1.0 / inv_mass_[p];
   }
   for (Eigen::Index p = 0; p < n; ++p) {
@@ -458,6 +464,9 @@ void CollisionSolver::merge_zones() {
     const int pinned = zone_pin_[static_cast<std::size_t>(r)];
     u_.col(p) = pinned >= 0 ? Eigen::Vector3d(u_.col(pinned))
                             : Eigen::Vector3d(zone_momentum_.col(r) / zone_mass_[r]);
+    // The recovery share too is the zone's mean, so that the velocities keep the momentum.
+    w_.col(p) = pinned >= 0 ? Eigen::Vector3d(w_.col(pinned))
+                            : Eigen::Vector3d(zone_recovery_.col(r) / zone_mass_[r]);
   }
 }
 

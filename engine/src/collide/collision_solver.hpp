@@ -111,10 +111,10 @@ class CollisionSolver {
   static Closest closest(const std::array<Eigen::Vector3d, 4>& y, bool vertex_face);
   Stencil stencil(const std::array<int, 4>& points, const std::array<double, 4>& beta) const;
   Eigen::Vector3d relative(const Stencil& s, const Eigen::Matrix3Xd& velocity) const;
-  // Applies the contact response for normal n with normal speed target vn_target.
+  // Applies the contact response for normal n: the relative normal speed brought to vn_target
+  // (or the restitution's), with friction, then `recovery` more (m/s) that moves positions only.
   bool respond(const Stencil& s, const Eigen::Vector3d& n, double vn_target, double vn0,
-               const Surface& surface);
-  static double proximity_target(double distance, double thickness, double h);
+               const Surface& surface, double recovery = 0.0);
   bool pair_allowed(int body_a, int body_b) const;
   double pair_thickness(int body_a, int body_b) const;
   const Surface& pair_surface(int body_a, int body_b) const;
@@ -130,6 +130,7 @@ class CollisionSolver {
   Eigen::Matrix3Xd x0_;  // surface vertices at t
   Eigen::Matrix3Xd u_;   // particle path velocities, (x(t+h) − x(t)) / h, as corrected
   Eigen::Matrix3Xd u0_;  // as predicted
+  Eigen::Matrix3Xd w_;   // the part of u_ − u0_ that moves positions only (proximity recovery)
   Eigen::Matrix3Xd v0_;  // particle velocities at t (restitution)
   Eigen::VectorXd inv_mass_;
   std::vector<Aabb> vertex_boxes_, triangle_boxes_, edge_boxes_;
@@ -143,6 +144,7 @@ class CollisionSolver {
   std::vector<Surface> surfaces_;   // pair surfaces, bodies × bodies
   std::vector<int> zone_;           // union-find parents over particles
   Eigen::Matrix3Xd zone_momentum_;  // per zone root: Σ m u, Σ m, a pinned member, members
+  Eigen::Matrix3Xd zone_recovery_;  // per zone root: Σ m w
   Eigen::VectorXd zone_mass_;
   std::vector<int> zone_pin_, zone_count_;
   std::vector<Stencil> meeting_;  // pairs found meeting by the last detect pass

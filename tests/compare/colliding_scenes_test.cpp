@@ -1,0 +1,54 @@
+// The three scenes of bodies in contact through `ressort compare`, in ressort and in Bullet's
+// deformable worlds (compare/README.md §14, §15). Minutes in release (a 64×64 cloth in both
+// engines, each with its rk4 reference), so in compare_long_tests (label `long`).
+#include <gtest/gtest.h>
+
+#include <map>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "compare_fixture.hpp"
+#include "ressort/compare/report.hpp"
+
+namespace {
+
+using namespace ressort_compare_test;
+
+// The three scenes of bodies in contact, in ressort and in Bullet's deformable worlds (one soft
+// body per body, their contacts on): both engines' intersecting triangle pairs are counted at
+// every frame, by the same exact test, into contacts.csv and the report. Each is cut to where its
+// bodies first meet (the upper cube lands at ~0.08 s, the jelly reaches the cloth at ~0.02 s, the
+// cloth the rod at ~0.2 s); ressort's runs must have none at any frame.
+TEST_F(CompareCommand, TheCollidingScenesCountIntersectionsInBothEngines) {
+  const std::vector<std::pair<std::string, double>> scenes = {
+      {"jelly_stack.json", 0.25}, {"jelly_through_cloth.json", 0.05}, {"cloth_fold.json", 0.25}};
+  for (const auto& [s, duration] : scenes) {
+    const fs::path out = dir_ / fs::path(s).stem();
+    const Result r = run(scene(s) +
+                         " --integrators semi-implicit-euler,implicit-euler "
+                         "--bullet deformable-implicit,deformable-explicit --repeats 1 --set "
+                         "/duration=" +
+                         std::to_string(duration) + " --out " + quote(out.string()));
+    ASSERT_EQ(r.exit_code, 0) << s << ": " << r.err;
+    EXPECT_EQ(first_line(out / "contacts.csv"), ressort::compare::kContactsHeader) << s;
+    std::map<std::string, int> frames;
+    std::istringstream rows(slurp(out / "contacts.csv"));
+    std::string row;
+    std::getline(rows, row);
+    while (std::getline(rows, row)) {
+      const std::string run = row.substr(0, row.find(','));
+      ++frames[run];
+      if (run.rfind("ressort:", 0) == 0) {
+        EXPECT_EQ(row.substr(row.rfind(',') + 1), "0") << s << ": " << row;
+      }
+    }
+    for (const char* run : {"ressort:semi-implicit-euler", "ressort:implicit-euler",
+                            "bullet:deformable-implicit", "bullet:deformable-explicit"})
+      EXPECT_GT(frames[run], 1) << s << ": " << run;
+    EXPECT_NE(slurp(out / "report.md").find("## Bodies in contact"), std::string::npos) << s;
+  }
+}
+
+}  // namespace
