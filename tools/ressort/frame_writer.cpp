@@ -4,8 +4,10 @@
 
 namespace ressort::cli {
 
-FrameWriter::FrameWriter(const std::filesystem::path& dir)
-    : trajectory_(dir / "trajectory.csv"), energy_(dir / "energy.csv") {
+FrameWriter::FrameWriter(const std::filesystem::path& dir, const std::filesystem::path& shown)
+    : shown_(shown.empty() ? dir : shown),
+      trajectory_(dir / "trajectory.csv", shown_ / "trajectory.csv"),
+      energy_(dir / "energy.csv", shown_ / "energy.csv") {
   trajectory_.write("frame,t,particle,x,y,z,vx,vy,vz\n");
   energy_.write("t,kinetic,potential,total\n");
 }
@@ -32,8 +34,10 @@ void FrameWriter::commit() {
 }
 
 std::filesystem::path write_bodies_csv(const std::filesystem::path& dir,
-                                       const std::vector<BodySummary>& bodies) {
-  PartialFile csv(dir / "bodies.csv");
+                                       const std::vector<BodySummary>& bodies,
+                                       const std::filesystem::path& shown) {
+  const std::filesystem::path path = (shown.empty() ? dir : shown) / "bodies.csv";
+  PartialFile csv(dir / "bodies.csv", path);
   csv.write("body,name,first_particle,particles,springs,triangles,mass,kinetic,x,y,z\n");
   for (std::size_t k = 0; k < bodies.size(); ++k) {
     const BodySummary& b = bodies[k];
@@ -46,7 +50,7 @@ std::filesystem::path write_bodies_csv(const std::filesystem::path& dir,
                           b.centre.x(), b.centre.y(), b.centre.z()));
   }
   csv.commit();
-  return csv.path();
+  return path;
 }
 
 }  // namespace ressort::cli

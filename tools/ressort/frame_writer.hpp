@@ -20,8 +20,10 @@ namespace ressort::cli {
 /// bit-exact. Both appear under their final names only on commit().
 class FrameWriter {
  public:
-  /// Creates the two files in the existing directory `dir` and writes their headers.
-  explicit FrameWriter(const std::filesystem::path& dir);
+  /// Creates the two files in the existing directory `dir` and writes their headers. `shown`:
+  /// the directory named in messages and paths() (the output directory, when `dir` is its
+  /// staging directory); default `dir`.
+  explicit FrameWriter(const std::filesystem::path& dir, const std::filesystem::path& shown = {});
 
   /// Appends one frame: every particle of `state` and its energy.
   void write(const State& state, const Energy& energy);
@@ -30,10 +32,13 @@ class FrameWriter {
 
   /// Number of frames written.
   std::int64_t frames() const { return frames_; }
-  /// The final paths of the outputs.
-  std::vector<std::filesystem::path> paths() const { return {trajectory_.path(), energy_.path()}; }
+  /// The paths of the outputs, in the shown directory.
+  std::vector<std::filesystem::path> paths() const {
+    return {shown_ / "trajectory.csv", shown_ / "energy.csv"};
+  }
 
  private:
+  std::filesystem::path shown_;
   PartialFile trajectory_;
   PartialFile energy_;
   std::int64_t frames_ = 0;
@@ -53,8 +58,9 @@ struct BodySummary {
 
 /// Writes DIR/bodies.csv, one row per body in scene order
 /// (`body,name,first_particle,particles,springs,triangles,mass,kinetic,x,y,z`; kg, J, m; the
-/// name quoted), through a .partial file, and returns its path.
+/// name quoted), through a .partial file, and returns its path in `shown` (default `dir`).
 std::filesystem::path write_bodies_csv(const std::filesystem::path& dir,
-                                       const std::vector<BodySummary>& bodies);
+                                       const std::vector<BodySummary>& bodies,
+                                       const std::filesystem::path& shown = {});
 
 }  // namespace ressort::cli

@@ -1,21 +1,86 @@
 #include "partial_file.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
+#include <system_error>
 #include <utility>
 
 namespace ressort::cli {
 
-PartialFile::PartialFile(std::filesystem::path path)
-    : path_(std::move(path)), partial_(path_.string() + ".partial") {
-  out_.open(partial_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot create " + partial_.string());
+namespace {
+
+constexpr std::size_t buffer_size = 64 * 1024;
+
+}  // namespace
+
+PartialFile::PartialFile(std::filesystem::path path, std::filesystem::path shown)
+    : path_(std::move(path)),
+      partial_(path_.string() + ".partial"),
+      shown_(shown.empty() ? path_ : std::move(shown)) {
+  fd_ = ::open(partial_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd_ < 0) fail("cannot create", errno);
+  buffer_.reserve(buffer_size);
+}
+
+PartialFile::PartialFile(PartialFile&& other) noexcept
+    : path_(std::move(other.path_)),
+      partial_(std::move(other.partial_)),
+      shown_(std::move(other.shown_)),
+      fd_(std::exchange(other.fd_, -1)),
+      buffer_(std::move(other.buffer_)) {}
+
+PartialFile::~PartialFile() {
+  // Not committed (an exception is on its way): the half-written file goes.
+  if (fd_ < 0) return;
+  ::close(fd_);
+  std::error_code ec;
+  std::filesystem::remove(partial_, ec);
+}
+
+void PartialFile::fail(const char* what, int error) {
+  throw std::runtime_error(std::string(what) + " " + shown_.string() + ": " + std::strerror(error));
+}
+
+void PartialFile::write(std::string_view text) {
+  if (buffer_.size() + text.size() > buffer_size) flush();
+  if (text.size() >= buffer_size) {
+    buffer_ = text;  // one large block: written at once, the buffer keeps its size
+    flush();
+    buffer_.shrink_to_fit();
+    buffer_.reserve(buffer_size);
+    return;
+  }
+  buffer_.append(text);
+}
+
+void PartialFile::flush() {
+  const char* data = buffer_.data();
+  std::size_t left = buffer_.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd_, data, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) fail("cannot write", errno);
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  buffer_.clear();
 }
 
 void PartialFile::commit() {
-  out_.close();
-  // close() sets failbit if the final flush fails; any earlier failed write left it set too.
-  if (!out_) throw std::runtime_error("cannot write " + partial_.string());
-  std::filesystem::rename(partial_, path_);
+  flush();
+  const int fd = std::exchange(fd_, -1);
+  // close() reports what a network file system could only find out now.
+  if (::close(fd) != 0) {
+    const int error = errno;
+    std::error_code ec;
+    std::filesystem::remove(partial_, ec);
+    fail("cannot write", error);
+  }
+  if (::rename(partial_.c_str(), path_.c_str()) != 0) fail("cannot rename into", errno);
 }
 
 }  // namespace ressort::cli

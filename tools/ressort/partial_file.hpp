@@ -1,35 +1,53 @@
 #pragma once
 /// \file
-/// An output file that only appears under its final name once it is complete.
+/// An output file that only appears under its final name once it is complete, and whose write
+/// errors are reported at once with their cause.
 
 #include <filesystem>
-#include <fstream>
+#include <string>
 #include <string_view>
 
 namespace ressort::cli {
 
 /// Writes to "<path>.partial" and renames it to <path> in commit(). A run that is interrupted, or
 /// fails to write, leaves at most the .partial file: never a half-written file under the final
-/// name (README.md, "Conventions" 6: nothing half-written).
+/// name (README.md, "Conventions" 6: nothing half-written). The commands write these inside the
+/// staging directory of an OutputSet (output_set.hpp), so even the .partial files never sit
+/// beside the final outputs.
+///
+/// Data goes through a 64 KiB buffer to write(2): a full disk (ENOSPC), a file size limit
+/// (EFBIG) or an I/O error throws at the write that meets it, at most 64 KiB after the failure,
+/// with the file and strerror (e.g. "cannot write out/x/trajectory.csv: No space left on
+/// device"), not when the run ends.
 class PartialFile {
  public:
-  /// Creates (or truncates) "<path>.partial". Throws std::runtime_error if it cannot be opened.
-  explicit PartialFile(std::filesystem::path path);
+  /// Creates (or truncates) "<path>.partial". Throws std::runtime_error with the cause if it
+  /// cannot be opened. `shown` is the name used in messages (default: `path`), so that a file
+  /// written in a staging directory is named as the user will find it.
+  explicit PartialFile(std::filesystem::path path, std::filesystem::path shown = {});
+  ~PartialFile();
+  PartialFile(const PartialFile&) = delete;
+  PartialFile& operator=(const PartialFile&) = delete;
+  PartialFile(PartialFile&& other) noexcept;
+  PartialFile& operator=(PartialFile&&) = delete;
 
-  /// Appends `text`.
-  void write(std::string_view text) {
-    out_.write(text.data(), static_cast<std::streamsize>(text.size()));
-  }
-  /// Closes the file and renames it to its final path. Throws std::runtime_error (or
-  /// std::filesystem::filesystem_error) if any write failed or the rename fails.
+  /// Appends `text`. Throws std::runtime_error with the file and the cause when writing fails.
+  void write(std::string_view text);
+  /// Writes what is buffered, closes the file and renames it to its final path. Throws
+  /// std::runtime_error naming the file and the cause if a write, the close or the rename fails.
   void commit();
   /// The final path.
   const std::filesystem::path& path() const { return path_; }
 
  private:
+  void flush();
+  [[noreturn]] void fail(const char* what, int error);
+
   std::filesystem::path path_;
   std::filesystem::path partial_;
-  std::ofstream out_;
+  std::filesystem::path shown_;
+  int fd_ = -1;
+  std::string buffer_;
 };
 
 }  // namespace ressort::cli
