@@ -9,6 +9,8 @@ add_executable(ressort
   ressort/frame_writer.cpp
   ressort/integrator_list.cpp
   ressort/output_dir.cpp
+  ressort/output_set.cpp
+  ressort/interrupt.cpp
   ressort/stability_command.cpp
   ressort/plots_dir.cpp
 )
@@ -20,6 +22,7 @@ target_sources(ressort PRIVATE ressort/info_command.cpp)
 target_link_libraries(ressort PRIVATE ressort::meshes)
 
 # `ressort compare`: the scene in Bullet and in ressort, compared (ressort::compare brings Bullet).
-target_sources(ressort PRIVATE ressort/compare_command.cpp ressort/sweep_command.cpp)
+target_sources(ressort PRIVATE ressort/compare_command.cpp ressort/sweep_command.cpp
+                               ressort/study_outputs.cpp)
 target_link_libraries(ressort PRIVATE ressort::compare)
 target_compile_definitions(ressort PRIVATE RESSORT_PLOTS_DIR="${PROJECT_SOURCE_DIR}/tools/plots")

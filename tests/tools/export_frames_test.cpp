@@ -73,6 +73,7 @@ TEST_F(ExportFrames, JellyDropWritesOneObjPerFrame) {
       << err_;
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir_ / "frames")) {
+    if (entry.path().filename() == ".ressort-output") continue;  // the set's manifest
     ++files;
     EXPECT_EQ(entry.path().extension(), ".obj");
     EXPECT_EQ(vertex_lines(entry.path()), 98) << entry.path();  // the cube's surface vertices

@@ -92,7 +92,8 @@ TEST_F(RunCommand, StabilityPlotsThePngAndSvg) {
   for (const auto& entry : fs::directory_iterator(dir))
     files.push_back(entry.path().filename().string());
   std::sort(files.begin(), files.end());
-  EXPECT_EQ(files, (std::vector<std::string>{"stability.csv", "stability.png", "stability.svg"}));
+  EXPECT_EQ(files, (std::vector<std::string>{".ressort-output", "stability.csv", "stability.png",
+                                             "stability.svg"}));
 }
 
 TEST_F(RunCommand, StabilityBadInput) {

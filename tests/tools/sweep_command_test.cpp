@@ -176,9 +176,11 @@ TEST_F(RunCommand, SweepPlotsThePngAndSvgAndRecordsTheMachine) {
     GTEST_SKIP() << "gnuplot is not on the PATH (tools/setup installs gnuplot-nox)";
   EXPECT_EQ(read_text(work() / "p" / "work_precision.png").substr(1, 3), "PNG");
   EXPECT_NE(read_text(work() / "p" / "work_precision.svg").find("<svg"), std::string::npos);
-  // The plot's hidden data and driver files are gone.
+  // The plot's hidden data and driver files are gone; the set's manifest stays.
   for (const auto& entry : fs::directory_iterator(work() / "p"))
-    EXPECT_NE(entry.path().filename().string().front(), '.') << entry.path();
+    if (entry.path().filename() != ".ressort-output") {
+      EXPECT_NE(entry.path().filename().string().front(), '.') << entry.path();
+    }
 }
 
 // On a terminal the progress is a bar with an ETA, redrawn in place. util-linux `script` gives

@@ -8,13 +8,14 @@
 #include <iostream>
 #include <optional>
 
+#include "interrupt.hpp"
 #include "output_dir.hpp"
-#include "plots_dir.hpp"
 #include "ressort/compare/comparison.hpp"
 #include "ressort/compare/report.hpp"
 #include "ressort/scene/scene_loader.hpp"
 #include "ressort/scene/scene_world.hpp"
 #include "run_command.hpp"
+#include "study_outputs.hpp"
 
 namespace ressort::cli {
 
@@ -95,11 +96,19 @@ int compare_command(const CompareOptions& options) {
   fmt::print("ressort compare: {} ({}), h = {:g} s, {:g} s\n", scene->name, scene->source.string(),
              scene->settings.dt, scene->duration);
   std::fflush(stdout);
-  const compare::Comparison result = compare::run_comparison(*scene, settings);
+  std::optional<compare::Comparison> comparison;
+  {
+    // The runs are stepped inside ressort::compare, which has no stop between frames: a SIGINT
+    // or SIGTERM now ends the process, the previous outputs untouched (interrupt.hpp).
+    const ExitOnInterrupt stop_on_signal("the comparison");
+    comparison = compare::run_comparison(*scene, settings);
+  }
+  const compare::Comparison& result = *comparison;
 
+  // All files appear together, replacing the previous set (output_set.hpp).
   compare::ReportFiles files;
   try {
-    files = compare::write_report(result, out, plots_dir());
+    files = write_report_set(result, out);
   } catch (const std::exception& e) {
     return error(exit_io_error,
                  fmt::format("cannot write the outputs in {}: {}", out.string(), e.what()));

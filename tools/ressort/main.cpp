@@ -10,6 +10,7 @@
 
 #include "compare_command.hpp"
 #include "info_command.hpp"
+#include "interrupt.hpp"
 #include "run_command.hpp"
 #include "stability_command.hpp"
 #include "sweep_command.hpp"
@@ -58,12 +59,25 @@ int main(int argc, char** argv) {
     std::cerr << "ressort: error: " << message << " (see ressort --help)\n";
     return ressort::cli::exit_bad_input;
   }
+  // The commands that write outputs stop on SIGINT and SIGTERM after the current frame, with
+  // complete outputs (README.md, "Outputs that survive a kill"); `info` keeps the default
+  // action: it writes nothing and has nothing to finish.
+  if (!info->parsed()) ressort::cli::install_interrupt_handlers();
+  // A signal that came once the work was done, while the outputs were being written: they are
+  // complete; the exit code still says the run was asked to stop.
+  const auto checked = [](int code) {
+    const int signal = ressort::cli::interrupt_signal();
+    if (code != ressort::cli::exit_ok || signal == 0) return code;
+    std::cerr << "ressort: " << ressort::cli::signal_name(signal)
+              << " received while the outputs were written: they are complete\n";
+    return ressort::cli::interrupted_exit_code(signal);
+  };
   try {
-    if (run->parsed()) return ressort::cli::run_command(run_options);
+    if (run->parsed()) return checked(ressort::cli::run_command(run_options));
     if (info->parsed()) return ressort::cli::info_command(info_options);
-    if (stability->parsed()) return ressort::cli::stability_command(stability_options);
-    if (compare->parsed()) return ressort::cli::compare_command(compare_options);
-    if (sweep->parsed()) return ressort::cli::sweep_command(sweep_options);
+    if (stability->parsed()) return checked(ressort::cli::stability_command(stability_options));
+    if (compare->parsed()) return checked(ressort::cli::compare_command(compare_options));
+    if (sweep->parsed()) return checked(ressort::cli::sweep_command(sweep_options));
   } catch (const std::bad_alloc&) {
     out_of_memory();  // Eigen's allocations throw without calling the new handler
   } catch (const std::exception& e) {

@@ -1,5 +1,7 @@
 #include "output_dir.hpp"
 
+#include "output_set.hpp"
+
 namespace ressort::cli {
 
 std::optional<std::filesystem::path> output_directory(const std::string& out,
@@ -7,9 +9,8 @@ std::optional<std::filesystem::path> output_directory(const std::string& out,
                                                       std::string& why) {
   const std::filesystem::path dir =
       out.empty() ? std::filesystem::path("out") / scene.stem() : std::filesystem::path(out);
-  std::error_code ec;
-  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec)) {
-    why = "--out " + dir.string() + ": exists and is not a directory";
+  if (const std::string reason = replaceable_output_dir(dir); !reason.empty()) {
+    why = "--out " + dir.string() + ": " + reason;
     return std::nullopt;
   }
   return dir;

@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "frame_writer.hpp"
+#include "interrupt.hpp"
 #include "output_dir.hpp"
+#include "output_set.hpp"
 #include "ressort/integrator.hpp"
 #include "ressort/meshes/frame_export.hpp"
 #include "ressort/scene/scene_loader.hpp"
@@ -38,6 +40,9 @@ struct RunResult {
   std::optional<double> equilibrium_time;      ///< s, when --until-equilibrium was met
   Residual residual;                           ///< at the end of the run
   std::vector<BodySummary> bodies;             ///< each body at the end of the run
+  int interrupted = 0;  ///< SIGINT or SIGTERM when the run stopped on one, else 0
+  /// "by SIGINT at frame 12 (t = 0.2 s)" when interrupted
+  std::string interruption;
 };
 
 /// The surfaces of a scene's mesh bodies as one mesh: their vertices one body after the other,
@@ -136,11 +141,13 @@ std::int64_t planned_steps(const scene::Scene& scene, const World& world) {
 /// ≥ k / frame_rate − 1e-9·dt (the tolerance keeps rounding in k / frame_rate from pushing a
 /// frame one step late). Frame 0 is the initial state. When dt > 1 / frame_rate several frame
 /// times fall in one step and that step is written once; the frame column counts the frames
-/// written. Stops at the first refused step.
+/// written. Stops at the first refused step, and after the frame during which a SIGINT or
+/// SIGTERM arrived (the files then end at that frame, complete). Writes into `out` (a staging
+/// directory), naming the files in `shown`.
 RunResult simulate(const scene::Scene& scene, World& world, const std::filesystem::path& out,
+                   const std::filesystem::path& shown,
                    const std::optional<double>& equilibrium_tolerance, MeshFrames* mesh_frames) {
-  std::filesystem::create_directories(out);
-  FrameWriter writer(out);
+  FrameWriter writer(out, shown);
   // Every CSV frame is also a mesh frame (the same times).
   // Frames in the scene's numbering: every body's particles one after the other.
   const auto write = [&] {
@@ -156,12 +163,23 @@ RunResult simulate(const scene::Scene& scene, World& world, const std::filesyste
   const auto frame_index = [&](double t) { return std::floor((t + tolerance) * scene.frame_rate); };
   double last_frame = frame_index(world.time());
   write();
+  // The signal handlers only set a flag (interrupt.hpp); it is read here, between frames.
+  const auto stop_requested = [&] {
+    result.interrupted = interrupt_signal();
+    if (result.interrupted != 0) {
+      result.interruption =
+          fmt::format("by {} at frame {} (t = {:g} s)", signal_name(result.interrupted),
+                      writer.frames() - 1, world.time());
+    }
+    return result.interrupted != 0;
+  };
   const std::int64_t steps = planned_steps(scene, world);
   // Read once: GCC 12 sees the optional's value as maybe uninitialized inside the inlined test.
   const double tol = equilibrium_tolerance.value_or(0.0);
   // The clock runs only around the stepping, between frames, not around the CSV formatting.
   auto start = std::chrono::steady_clock::now();
-  for (std::int64_t n = 0; n < steps; ++n) {
+  const bool stopped_at_start = stop_requested();  // a signal during loading: frame 0 only
+  for (std::int64_t n = 0; n < steps && !stopped_at_start; ++n) {
     if (!world.step().ok()) break;
     ++result.steps;
     const double frame = frame_index(world.time());
@@ -173,6 +191,7 @@ RunResult simulate(const scene::Scene& scene, World& world, const std::filesyste
       write();
       last_frame = frame;
       start = std::chrono::steady_clock::now();
+      if (!rested && stop_requested()) break;
     }
     if (rested) break;  // the resting state is the last frame
   }
@@ -184,7 +203,7 @@ RunResult simulate(const scene::Scene& scene, World& world, const std::filesyste
   result.residual = scene::scene_residual(scene, world);
   result.bodies = body_summaries(scene, world);
   result.outputs = writer.paths();
-  result.outputs.push_back(write_bodies_csv(out, result.bodies));
+  result.outputs.push_back(write_bodies_csv(out, result.bodies, shown));
   if (mesh_frames != nullptr) result.outputs.push_back(mesh_frames->pattern);
   result.frames = writer.frames();
   return result;
@@ -227,6 +246,9 @@ void print_summary(const scene::Scene& scene, const World& world, const RunResul
           "largest speed {:.3g} g·1s)\n",
           world.time(), *tolerance, result.residual.force, result.residual.speed);
     }
+  }
+  if (result.interrupted != 0) {
+    fmt::print("interrupted {}: the outputs end at that frame, complete\n", result.interruption);
   }
   for (std::size_t k = 0; k < result.outputs.size(); ++k) {
     fmt::print("{:<12}{}\n", k == 0 ? "wrote" : "", result.outputs[k].string());
@@ -334,10 +356,16 @@ int run_command(const RunOptions& options) {
           fmt::format("--export-frames: {} has no \"mesh\" section, so no surface to export",
                       scene->source.filename().string()));
     }
-    std::error_code ec;
-    if (std::filesystem::exists(frames_dir, ec) && !std::filesystem::is_directory(frames_dir, ec)) {
-      return error(exit_bad_input, fmt::format("--export-frames {}: exists and is not a directory",
-                                               frames_dir.string()));
+    if (const std::string reason = replaceable_output_dir(frames_dir); !reason.empty()) {
+      return error(exit_bad_input,
+                   fmt::format("--export-frames {}: {}", frames_dir.string(), reason));
+    }
+    // Replacing the frames' directory would take an output directory inside it along.
+    if (path_within(out, frames_dir) && !path_within(frames_dir, out)) {
+      return error(exit_bad_input,
+                   fmt::format("--export-frames {}: holds the output directory {}: put the frames "
+                               "inside it or beside it",
+                               frames_dir.string(), out.string()));
     }
   }
   std::optional<World> world;
@@ -353,27 +381,52 @@ int run_command(const RunOptions& options) {
   const std::optional<double> tolerance =
       options.until_equilibrium ? std::optional<double>(options.tolerance) : std::nullopt;
   RunResult result;
+  // The outputs are written into staging directories and put in place together at the end
+  // (output_set.hpp): a kill leaves the previous complete set or this one, never a mix.
+  std::optional<OutputSet> csv_set, frames_set;
   try {
+    csv_set.emplace(out, "run");
     std::optional<MeshFrames> mesh_frames;
     if (scene->mesh && !options.export_frames.empty()) {
       const meshes::ExportFormat format = *meshes::export_format_from_name(options.export_format);
       const std::string stem = scene->source.stem().string();
-      std::filesystem::create_directories(frames_dir);
+      // Frames in the output directory or under it: part of its set; elsewhere, a set of
+      // their own, put in place just before the CSV set.
+      std::filesystem::path staged = csv_set->staged(frames_dir);
+      if (staged.empty()) {
+        frames_set.emplace(frames_dir, "run --export-frames", csv_set->run_id());
+        staged = frames_set->staging();
+      }
+      std::filesystem::create_directories(staged);
       SceneSurface surface(*scene);
-      meshes::FrameExporter exporter(frames_dir, stem, format, surface.triangles);
+      meshes::FrameExporter exporter(staged, stem, format, surface.triangles);
       mesh_frames.emplace(
           MeshFrames{std::move(surface), std::move(exporter),
                      frames_dir / (stem + "_*" + std::string(meshes::export_extension(format)))});
     }
-    result = simulate(*scene, *world, out, tolerance, mesh_frames ? &*mesh_frames : nullptr);
+    result = simulate(*scene, *world, csv_set->staging(), out, tolerance,
+                      mesh_frames ? &*mesh_frames : nullptr);
+    const std::string status =
+        result.interrupted != 0 ? "interrupted " + result.interruption : "complete";
+    if (frames_set) frames_set->commit(status);
+    csv_set->commit(status);
   } catch (const std::exception& e) {
+    std::string cause = e.what();
+    for (const std::optional<OutputSet>* set : {&csv_set, &frames_set})
+      if (set->has_value()) cause = (*set)->final_text(cause);
     return error(exit_io_error,
-                 fmt::format("cannot write the outputs in {}: {}", out.string(), e.what()));
+                 fmt::format("cannot write the outputs in {}: {}", out.string(), cause));
   }
   print_summary(*scene, *world, result, tolerance);
   if (!world->status().ok()) {
     std::cerr << "ressort: " << world->status().message() << '\n';
     return exit_blow_up;
+  }
+  if (result.interrupted != 0) {
+    std::cerr << fmt::format(
+        "ressort: interrupted {}: wrote complete outputs up to that frame in {}\n",
+        result.interruption, out.string());
+    return interrupted_exit_code(result.interrupted);
   }
   return exit_ok;
 }

@@ -13,10 +13,17 @@ namespace ressort::cli {
 
 /// Exit codes of the command.
 enum ExitCode : int {
-  exit_ok = 0,         ///< the run finished
-  exit_io_error = 1,   ///< the outputs could not be written (permissions, disk full)
+  exit_ok = 0,  ///< the run finished
+  /// the outputs could not be written (permissions, disk full: one line naming the file and the
+  /// cause); the previous outputs are left as they were
+  exit_io_error = 1,
   exit_bad_input = 2,  ///< bad command line or scene; nothing was written
   exit_blow_up = 3,    ///< the guard stopped the run; the frames before it were kept
+  /// SIGINT (128 + 2) or SIGTERM (128 + 15) stopped the command: `run` and `stability` wrote
+  /// complete outputs up to the last frame (integrator) and said so; `compare` and `sweep`,
+  /// stopped during their runs, wrote nothing (interrupt.hpp)
+  exit_sigint = 130,
+  exit_sigterm = 143,
 };
 
 /// The options of `ressort run`, as typed on the command line.

@@ -11,6 +11,9 @@
 #include <stdexcept>
 
 #include "integrator_list.hpp"
+#include "interrupt.hpp"
+#include "output_dir.hpp"
+#include "output_set.hpp"
 #include "partial_file.hpp"
 #include "plots_dir.hpp"
 #include "ressort/compare/gnuplot.hpp"
@@ -24,18 +27,21 @@ namespace {
 
 std::string number(const std::optional<double>& v) { return v ? fmt::format("{:.9g}", *v) : ""; }
 
-// stability.png and stability.svg, drawn by tools/plots/stability.gp. The CSV is the result of the
-// study: a plot that cannot be made is one warning line on stderr, not a failure.
-void write_plots(const std::filesystem::path& out, const std::string& scene, double omega,
-                 const std::vector<compare::StabilityRow>& rows) {
+// stability.png and stability.svg, drawn by tools/plots/stability.gp into `out` (the set's
+// staging directory, so a plot of an earlier study never sits beside this CSV); returns the
+// plots made, under their final names. The CSV is the result of the study: a plot that cannot
+// be made is one warning line on stderr, not a failure.
+std::vector<std::filesystem::path> write_plots(const OutputSet& set, const std::string& scene,
+                                               double omega,
+                                               const std::vector<compare::StabilityRow>& rows) {
   namespace fs = std::filesystem;
-  // A plot left from an earlier study must not sit beside this CSV if this one fails.
+  const fs::path& out = set.staging();
+  std::vector<fs::path> made;
   std::error_code ec;
-  for (const char* name : {"stability.png", "stability.svg"}) fs::remove(out / name, ec);
   if (!compare::have_gnuplot()) {
     std::cerr << "ressort: warning: plots skipped: gnuplot not found (tools/setup installs "
                  "gnuplot-nox)\n";
-    return;
+    return made;
   }
 
   // The y range in whole decades around every number (and the leapfrog limit, so that a study
@@ -56,7 +62,7 @@ void write_plots(const std::filesystem::path& out, const std::string& scene, dou
   std::string warning;
   const auto field = [](const std::optional<double>& v) { return v ? number(v) : "NaN"; };
   try {
-    PartialFile file(data);
+    PartialFile file(data, set.final_path(data));
     for (std::size_t k = 0; k < rows.size(); ++k) {
       file.write(fmt::format("{}\t{}\t{}\t{}\t{}\n", k, integrator_name(rows[k].integrator),
                              field(rows[k].predicted), field(rows[k].measured),
@@ -86,10 +92,11 @@ void write_plots(const std::filesystem::path& out, const std::string& scene, dou
     if (warning.empty()) fs::rename(partial, plot, ec);
     if (warning.empty() && ec) warning = "cannot rename to " + plot.string() + ": " + ec.message();
     fs::remove(partial, ec);
-    if (warning.empty()) fmt::print("wrote {}\n", plot.string());
+    if (warning.empty()) made.push_back(set.final_path(plot));
   }
   fs::remove(data, ec);
-  if (!warning.empty()) std::cerr << "ressort: warning: " << warning << '\n';
+  if (!warning.empty()) std::cerr << "ressort: warning: " << set.final_text(warning) << '\n';
+  return made;
 }
 
 }  // namespace
@@ -132,10 +139,15 @@ int stability_command(const StabilityOptions& options) {
     return exit_bad_input;
   }
   const OmegaMax& omega = study->omega();
-  const std::filesystem::path out =
-      options.out.empty()
-          ? std::filesystem::path("out") / (scene->source.stem().string() + "_stability")
-          : std::filesystem::path(options.out);
+  std::string why;
+  const std::optional<std::filesystem::path> out_dir = output_directory(
+      options.out.empty() ? "out/" + scene->source.stem().string() + "_stability" : options.out,
+      scene->source, why);
+  if (!out_dir) {
+    std::cerr << "ressort: error: " << why << '\n';
+    return exit_bad_input;
+  }
+  const std::filesystem::path& out = *out_dir;
   std::vector<compare::StabilityRow> rows;
   fmt::print(
       "scene {}: omega_max = {:.6g} rad/s (power iteration, {} iterations), bound {:.6g} rad/s\n",
@@ -144,6 +156,7 @@ int stability_command(const StabilityOptions& options) {
   // ratio = dt_measured / dt_predicted.
   fmt::print("{:<20} {:>14} {:>14} {:>14} {:>8}  {}\n", "integrator", "dt_undamped", "dt_predicted",
              "dt_measured", "ratio", "note");
+  std::fflush(stdout);
   for (const Integrator integrator : integrators) {
     compare::StabilityRow row = study->measure(integrator);
     const std::string ratio =
@@ -151,11 +164,22 @@ int stability_command(const StabilityOptions& options) {
     fmt::print("{:<20} {:>14} {:>14} {:>14} {:>8}  {}\n", integrator_name(integrator),
                number(row.undamped), number(row.predicted), number(row.measured), ratio, row.note);
     rows.push_back(std::move(row));
+    std::fflush(stdout);  // a row as soon as it is measured, also into a file or a pipe
+    // The signal handlers only set a flag (interrupt.hpp): read between integrators.
+    if (interrupt_signal() != 0) break;
   }
+  // A signal after the last integrator stopped nothing: main() reports it.
+  const int interrupted = rows.size() < integrators.size() ? interrupt_signal() : 0;
+  const std::string interruption =
+      interrupted == 0 ? ""
+                       : fmt::format("by {} after {} of {} integrators", signal_name(interrupted),
+                                     rows.size(), integrators.size());
 
+  // stability.csv and the plots appear together, replacing the previous set (output_set.hpp).
+  std::vector<std::filesystem::path> plots;
   try {
-    std::filesystem::create_directories(out);
-    PartialFile csv(out / "stability.csv");
+    OutputSet set(out, "stability");
+    PartialFile csv(set.staging() / "stability.csv", out / "stability.csv");
     csv.write(
         "scene,integrator,omega_max,dt_undamped,dt_predicted,dt_measured,dt_unstable,ratio,"
         "note\n");
@@ -169,12 +193,20 @@ int stability_command(const StabilityOptions& options) {
                             number(row.unstable), ratio, row.note));
     }
     csv.commit();
+    plots = write_plots(set, scene->name, omega.power_iteration, rows);
+    set.commit(interrupted == 0 ? "complete" : "interrupted " + interruption);
   } catch (const std::exception& e) {
     std::cerr << "ressort: error: cannot write " << out.string() << ": " << e.what() << '\n';
     return exit_io_error;
   }
   fmt::print("wrote {}\n", (out / "stability.csv").string());
-  write_plots(out, scene->name, omega.power_iteration, rows);
+  for (const std::filesystem::path& plot : plots) fmt::print("wrote {}\n", plot.string());
+  if (interrupted != 0) {
+    fmt::print("interrupted {}: stability.csv holds those\n", interruption);
+    std::cerr << fmt::format("ressort: interrupted {}: wrote complete outputs for them in {}\n",
+                             interruption, out.string());
+    return interrupted_exit_code(interrupted);
+  }
   return exit_ok;
 }
 

@@ -10,6 +10,7 @@
 #include <optional>
 #include <thread>
 
+#include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "plots_dir.hpp"
 #include "ressort/compare/sweep.hpp"
@@ -17,6 +18,7 @@
 #include "ressort/scene/scene_loader.hpp"
 #include "ressort/scene/scene_world.hpp"
 #include "run_command.hpp"
+#include "study_outputs.hpp"
 
 namespace ressort::cli {
 
@@ -131,7 +133,7 @@ int merge(const SweepCommandOptions& options) {
   fmt::print("ressort sweep --merge: {} shards of {}, {} runs\n", dirs.size(), sweep.scene,
              sweep.points.size());
   try {
-    print_outputs(compare::write_sweep(sweep, provenance, out, plots_dir()));
+    print_outputs(write_sweep_set(sweep, provenance, out, "sweep --merge"));
   } catch (const std::exception& e) {
     return error(exit_io_error,
                  fmt::format("cannot write the outputs in {}: {}", out.string(), e.what()));
@@ -281,6 +283,7 @@ int sweep_command(const SweepCommandOptions& options) {
   const Clock::time_point start = Clock::now();
   compare::Sweep sweep;
   try {
+    const ExitOnInterrupt stop_on_signal("the sweep");  // no stop between frames in there
     sweep = compare::run_sweep(*scene, settings);
   } catch (const std::invalid_argument& e) {
     return error(exit_bad_input, e.what());
@@ -288,7 +291,7 @@ int sweep_command(const SweepCommandOptions& options) {
   provenance.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   fmt::print("reference: {}\n", sweep.reference.description);
   try {
-    print_outputs(compare::write_sweep(sweep, provenance, *out, plots_dir()));
+    print_outputs(write_sweep_set(sweep, provenance, *out, "sweep"));
   } catch (const std::exception& e) {
     return error(exit_io_error,
                  fmt::format("cannot write the outputs in {}: {}", out->string(), e.what()));
