@@ -42,3 +42,14 @@ target_compile_definitions(info_command_tests PRIVATE
   RESSORT_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
 add_dependencies(info_command_tests ressort)
 gtest_discover_tests(info_command_tests DISCOVERY_TIMEOUT 60)
+
+# Outputs that survive a kill: every command killed with SIGKILL at 20 random moments (seeded,
+# RESSORT_KILL_SEED), SIGINT/SIGTERM stopping after the current frame, write errors (a file
+# size limit; a full 64 KiB tmpfs, skipped where it cannot be mounted).
+add_executable(output_safety_tests output_safety_test.cpp)
+target_link_libraries(output_safety_tests PRIVATE GTest::gtest_main ressort_warnings)
+target_compile_definitions(output_safety_tests PRIVATE
+  RESSORT_CLI="$<TARGET_FILE:ressort>"
+  RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
+add_dependencies(output_safety_tests ressort)
+gtest_discover_tests(output_safety_tests DISCOVERY_TIMEOUT 60)
