@@ -252,20 +252,24 @@ struct World::Impl {
   // Contact between bodies and within bodies (collide/collision_solver.hpp), over the bodies
   // that have it on. A body it moved gets collided_any, and its multistep history restarts
   // (the step changed behind the back of Störmer–Verlet and leapfrog, as with the supports).
-  void collide(double h) {
+  // `again`: a second projection of the same step (implicit Euler's, after its constrained
+  // solve), which keeps the particles the first one moved marked: they were held where it put
+  // them, and their contact forces are over the whole step.
+  void collide(double h, bool again = false) {
     participants.clear();
     int with_bodies = 0;
     bool self = false;
     each_body([&](Body& b) {
       b.collided_any = false;
       if (!b.collides()) return;
+      if (!again) std::fill(b.collided.begin(), b.collided.end(), 0);
       with_bodies += b.collision.with_bodies;
       self = self || b.collision.self;
       participants.push_back(
           {b.model.get(), &b.surface, &b.edges, &b.collision, &b.state, &b.next, &b.collided});
     });
     if (!self && with_bodies < 2) return;
-    collision_stats += collision_solver.solve(participants, h);
+    collision_stats += collision_solver.solve(participants, h, again);
     each_body([](Body& b) {
       if (!b.collides()) return;
       b.collided_any = std::find(b.collided.begin(), b.collided.end(), 1) != b.collided.end();
@@ -289,7 +293,7 @@ struct World::Impl {
                                      settings.solver, solver_stats);
       resolved = resolved || collided;
     });
-    if (resolved) collide(h);
+    if (resolved) collide(h, /*again=*/true);
   }
 
   StepStatus diagnosis(const Body& b, const GuardVerdict& v, double h) const {

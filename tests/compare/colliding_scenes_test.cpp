@@ -51,4 +51,17 @@ TEST_F(CompareCommand, TheCollidingScenesCountIntersectionsInBothEngines) {
   }
 }
 
+// The stack comes to rest (engine/README.md §15, "Resting on another body") by the run's
+// equilibrium test at its default tolerance — every particle's net force below 1e-3 of its
+// weight and its speed below 1e-3 g · 1 s — well inside the scene's 6 s (4.9 s and 4.1 s).
+TEST_F(CompareCommand, TheJellyStackComesToRestWithSemiImplicitAndImplicitEuler) {
+  for (const char* integrator : {"semi-implicit-euler", "implicit-euler"}) {
+    const Result r = ressort("run " + scene("jelly_stack.json") + " --integrator " + integrator +
+                             " --until-equilibrium --out " + quote((dir_ / integrator).string()));
+    ASSERT_EQ(r.exit_code, 0) << integrator << ": " << r.err;
+    EXPECT_NE(r.out.find("equilibrium reached at t = "), std::string::npos) << integrator << ":\n"
+                                                                            << r.out;
+  }
+}
+
 }  // namespace

@@ -55,10 +55,12 @@ class CompareCommand : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   /// Runs `ressort compare ARGS` with stdout and stderr captured.
-  Result run(const std::string& args) const {
+  Result run(const std::string& args) const { return ressort("compare " + args); }
+  /// Runs `ressort ARGS` with stdout and stderr captured.
+  Result ressort(const std::string& args) const {
     const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
     std::string command = quote(RESSORT_CLI);
-    command.append(" compare ").append(args).append(" > ").append(quote(out.string()));
+    command.append(" ").append(args).append(" > ").append(quote(out.string()));
     command.append(" 2> ").append(quote(err.string()));
     const int status = std::system(command.c_str());
     Result r;

@@ -30,7 +30,8 @@ bool shares_vertex(const std::array<int, 3>& a, int na, const std::array<int, 3>
 Aabb merge(const Aabb& a, const Aabb& b) { return {a.lo.cwiseMin(b.lo), a.hi.cwiseMax(b.hi)}; }
 }  // namespace
 
-CollisionReport CollisionSolver::solve(std::span<const CollisionBody> bodies, double h) {
+CollisionReport CollisionSolver::solve(std::span<const CollisionBody> bodies, double h,
+                                       bool again) {
   CollisionReport report;
   for (const CollisionBody& b : bodies)
     if (!b.start->x.allFinite() || !b.end->x.allFinite() || !b.end->v.allFinite()) return report;
@@ -38,10 +39,15 @@ CollisionReport CollisionSolver::solve(std::span<const CollisionBody> bodies, do
   if (triangles_.empty() && edges_.empty()) return report;
 
   // Start distances are found by the first pass that tests a pair, for this step.
-  std::fill(vt_start_.begin(), vt_start_.end(), kUnknown);
-  std::fill(ee_start_.begin(), ee_start_.end(), kUnknown);
+  if (!again) ++solves_;
+  for (PairCache& c : vt_cache_) c.start = kUnknown;
+  for (PairCache& c : ee_cache_) c.start = kUnknown;
   boxes(h);
-  report.proximity = sweep(Pass::proximity, h);
+  contacts_.clear();
+  sweep(Pass::proximity, h);
+  solve_contacts(again);
+  for (const Contact& c : contacts_)
+    if (c.normal_impulse > 0.0 || c.recovery_impulse > 0.0) ++report.proximity;
   int met = 0;
   for (int pass = 0; pass < kCcdPasses; ++pass) {
     boxes(h);
@@ -110,7 +116,6 @@ void CollisionSolver::gather(std::span<const CollisionBody> bodies, double h) {
   surfaces_.resize(n * n);
   for (std::size_t b = 0; b < n; ++b) {
     const CollisionBody& body = bodies_[b];
-    std::fill(body.touched->begin(), body.touched->end(), 0);
     const int vo = vertex_offset_[b], po = particle_offset_[b];
     for (int s = 0; s < body.surface->vertices; ++s) {
       x0_.col(vo + s) = body.surface->at(body.start->x, s);
@@ -231,8 +236,8 @@ void CollisionSolver::candidates() {
       ee_pairs_.push_back({static_cast<int>(e), static_cast<int>(f)});
     });
   }
-  vt_start_.assign(vt_pairs_.size(), kUnknown);
-  ee_start_.assign(ee_pairs_.size(), kUnknown);
+  vt_cache_.assign(vt_pairs_.size(), PairCache{});
+  ee_cache_.assign(ee_pairs_.size(), PairCache{});
 }
 
 bool CollisionSolver::pair_allowed(int a, int b) const {
@@ -260,7 +265,7 @@ int CollisionSolver::sweep(Pass pass, double h) {
       continue;
     const Primitive& tri = triangles_[static_cast<std::size_t>(t)];
     if (pair(pass, {v, tri.v[0], tri.v[1], tri.v[2]}, vertex_body_[static_cast<std::size_t>(v)],
-             tri.body, /*vertex_face=*/true, h, vt_start_[k]))
+             tri.body, /*vertex_face=*/true, h, vt_cache_[k]))
       ++found;
   }
   for (std::size_t k = 0; k < ee_pairs_.size(); ++k) {
@@ -271,7 +276,7 @@ int CollisionSolver::sweep(Pass pass, double h) {
     const Primitive& a = edges_[static_cast<std::size_t>(e)];
     const Primitive& b = edges_[static_cast<std::size_t>(f)];
     if (pair(pass, {a.v[0], a.v[1], b.v[0], b.v[1]}, a.body, b.body, /*vertex_face=*/false, h,
-             ee_start_[k]))
+             ee_cache_[k]))
       ++found;
   }
   return found;
@@ -299,23 +304,32 @@ Eigen::Vector3d CollisionSolver::relative(const Stencil& s,
   return r;
 }
 
-bool CollisionSolver::respond(const Stencil& s, const Eigen::Vector3d& n, double vn_target,
-                              double vn0, const Surface& surface, double recovery) {
-  const Eigen::Vector3d v = relative(s, u_);
-  const double vn = v.dot(n);
-  // Restitution from the approach speed at the start of the step, as on the supports.
-  const double target = vn0 < 0.0 ? std::max(vn_target, -surface.restitution * vn0) : vn_target;
-  const double total = target + recovery - vn;  // Δv_n of the path, > 0
-  if (!(total > 0.0)) return false;
-  // The velocity's share; the rest (recovery) moves the positions only, so that a pair held
-  // inside the thickness is pushed back out without being thrown apart: kept in the velocity,
-  // it would make resting contact chatter at ζ (thickness − d) / h (engine/README.md §15).
-  const double dn = std::clamp(target - vn, 0.0, total);
+double CollisionSolver::mass_weight(const Stencil& s) const {
   double K = 0.0;
   for (int k = 0; k < s.size; ++k) {
     const double a = s.alpha[static_cast<std::size_t>(k)];
     K += a * a * inv_mass_[s.particle[static_cast<std::size_t>(k)]];
   }
+  return K;
+}
+
+// Impulse P on the contact's points: Δu_j = α_j P / m_j (Σ α_j = 0: momentum is kept).
+void CollisionSolver::apply(const Stencil& s, const Eigen::Vector3d& P, Eigen::Matrix3Xd& into) {
+  for (int k = 0; k < s.size; ++k) {
+    const int p = s.particle[static_cast<std::size_t>(k)];
+    into.col(p) += (s.alpha[static_cast<std::size_t>(k)] * inv_mass_[p]) * P;
+  }
+}
+
+bool CollisionSolver::respond(const Stencil& s, const Eigen::Vector3d& n, double vn_target,
+                              double vn0, const Surface& surface) {
+  const Eigen::Vector3d v = relative(s, u_);
+  const double vn = v.dot(n);
+  // Restitution from the approach speed at the start of the step, as on the supports.
+  const double target = vn0 < 0.0 ? std::max(vn_target, -surface.restitution * vn0) : vn_target;
+  const double dn = target - vn;  // Δv_n, > 0
+  if (!(dn > 0.0)) return false;
+  const double K = mass_weight(s);
   if (!(K > 0.0)) return false;  // every particle of the contact is pinned
   // Coulomb friction from the normal impulse (the supports' rule).
   const Eigen::Vector3d vt = v - vn * n;
@@ -326,15 +340,71 @@ bool CollisionSolver::respond(const Stencil& s, const Eigen::Vector3d& n, double
   } else {
     dv -= (surface.dynamic_friction * dn / speed_t) * vt;
   }
-  const Eigen::Vector3d P = dv / K;                  // impulse per unit mass-weight
-  const Eigen::Vector3d W = ((total - dn) / K) * n;  // its position-only share
-  for (int k = 0; k < s.size; ++k) {
-    const int p = s.particle[static_cast<std::size_t>(k)];
-    const double a = s.alpha[static_cast<std::size_t>(k)] * inv_mass_[p];
-    u_.col(p) += a * (P + W);
-    w_.col(p) += a * W;
-  }
+  apply(s, dv / K, u_);
   return true;
+}
+
+// Projected Gauss–Seidel over the proximity contacts (collision_solver.hpp, 1.). Each sweep
+// brings every contact, in turn, to its targets given the others' current impulses, with its
+// accumulated impulses kept feasible: λ_n ≥ 0, λ_w ≥ 0, and |λ_t| ≤ μs λ_n while sticking, else
+// |λ_t| = μd λ_n against the slip. The recovery's share moves the positions only (it goes into
+// u_ and w_; the velocity is u_ − w_), so that a pair held inside the thickness is pushed back
+// out without being thrown apart: kept in the velocity, it would make resting contact chatter
+// at ζ (thickness − d) / h (engine/README.md §15).
+void CollisionSolver::solve_contacts(bool again) {
+  // Warm start from the pair's impulses of the last step, made feasible for this step's normal.
+  for (Contact& c : contacts_) {
+    const PairCache& w = *c.cache;
+    if (again || w.solve != solves_ - 1) continue;
+    const Eigen::Vector3d& n = c.normal;
+    c.normal_impulse = w.normal;
+    c.friction_impulse = w.friction - w.friction.dot(n) * n;
+    const double limit = c.surface->static_friction * c.normal_impulse;
+    if (c.friction_impulse.norm() > limit) c.friction_impulse *= limit / c.friction_impulse.norm();
+    c.recovery_impulse = c.recovery > 0.0 ? w.recovery : 0.0;
+    apply(c.stencil, c.normal_impulse * n + c.friction_impulse, u_);
+    apply(c.stencil, c.recovery_impulse * n, u_);
+    apply(c.stencil, c.recovery_impulse * n, w_);
+  }
+  for (int sweep = 0; sweep < kContactIterations; ++sweep) {
+    double change = 0.0;  // largest relative speed a contact's correction made, m/s
+    for (Contact& c : contacts_) {
+      const Stencil& s = c.stencil;
+      const Eigen::Vector3d& n = c.normal;
+      if (c.recovery > 0.0) {
+        const double wn = relative(s, w_).dot(n);
+        const double next = std::max(0.0, c.recovery_impulse + (c.recovery - wn) / c.K);
+        const double d = next - c.recovery_impulse;
+        if (d != 0.0) {
+          c.recovery_impulse = next;
+          apply(s, d * n, u_);
+          apply(s, d * n, w_);
+          change = std::max(change, std::abs(d) * c.K);
+        }
+      }
+      const Eigen::Vector3d v = relative(s, u_) - relative(s, w_);
+      const double vn = v.dot(n);
+      const double normal = std::max(0.0, c.normal_impulse + (c.target - vn) / c.K);
+      Eigen::Vector3d friction = c.friction_impulse - (v - vn * n) / c.K;
+      const double limit = c.surface->static_friction * normal;
+      const double needed = friction.norm();
+      if (needed > limit) friction *= c.surface->dynamic_friction * normal / needed;
+      const Eigen::Vector3d d = (normal - c.normal_impulse) * n + (friction - c.friction_impulse);
+      c.normal_impulse = normal;
+      c.friction_impulse = friction;
+      apply(s, d, u_);
+      change = std::max(change, d.norm() * c.K);
+    }
+    if (change < kContactTolerance) break;
+  }
+  // Kept for the next step's warm start (a second projection adds to the first's).
+  for (const Contact& c : contacts_) {
+    PairCache& w = *c.cache;
+    if (w.solve != solves_) w = {w.start, solves_, 0.0, Eigen::Vector3d::Zero(), 0.0};
+    w.normal += c.normal_impulse;
+    w.friction += c.friction_impulse;
+    w.recovery += c.recovery_impulse;
+  }
 }
 
 CollisionSolver::Closest CollisionSolver::closest(const std::array<Eigen::Vector3d, 4>& y,
@@ -348,7 +418,7 @@ CollisionSolver::Closest CollisionSolver::closest(const std::array<Eigen::Vector
 }
 
 bool CollisionSolver::pair(Pass pass, const std::array<int, 4>& points, int body_a, int body_b,
-                           bool vertex_face, double h, double& start_distance) {
+                           bool vertex_face, double h, PairCache& cache) {
   const double thickness = pair_thickness(body_a, body_b);
   const Surface& surface = pair_surface(body_a, body_b);
   std::array<Eigen::Vector3d, 4> x, d;
@@ -356,23 +426,31 @@ bool CollisionSolver::pair(Pass pass, const std::array<int, 4>& points, int body
 
   if (pass == Pass::proximity) {
     const Closest c = closest(x, vertex_face);
-    start_distance = c.distance;
+    cache.start = c.distance;
     if (c.distance >= 2.0 * thickness) return false;  // farther: continuous detection's
     const Stencil s = stencil(points, c.beta);
     const double vn = relative(s, u_).dot(c.normal);
     if (c.distance + h * vn >= thickness) return false;  // ends the step far enough apart
     // A pair arriving from beyond the thickness stops at it; one closer than the thickness
     // stops approaching and recovers ζ of the gap per step (not all at once, which would throw
-    // it apart), in its positions only.
+    // it apart), in its positions only. Restitution from the approach speed at the start of the
+    // step, as on the supports.
     const double gap = thickness - c.distance;
-    return respond(s, c.normal, gap > 0.0 ? 0.0 : gap / h, relative(s, v0_).dot(c.normal), surface,
-                   gap > 0.0 ? kProximityFraction * gap / h : 0.0);
+    const double vn0 = relative(s, v0_).dot(c.normal);
+    double target = gap > 0.0 ? 0.0 : gap / h;
+    if (vn0 < 0.0) target = std::max(target, -surface.restitution * vn0);
+    const double K = mass_weight(s);
+    if (!(K > 0.0)) return false;  // every particle of the contact is pinned
+    contacts_.push_back(
+        {s, c.normal, target, gap > 0.0 ? kProximityFraction * gap / h : 0.0, K, &surface, &cache});
+    return true;
   }
 
   // Continuous detection. First a bound: every point of a primitive moves by at most the largest
   // displacement of its corners, so primitives that start farther apart than their two largest
   // displacements (and the tolerance) cannot meet in this step.
-  if (std::isnan(start_distance)) start_distance = closest(x, vertex_face).distance;
+  if (std::isnan(cache.start)) cache.start = closest(x, vertex_face).distance;
+  const double start_distance = cache.start;
   const auto moved = [&](std::size_t from, std::size_t to) {
     double m = 0.0;
     for (std::size_t k = from; k < to; ++k)

@@ -5,10 +5,15 @@
 // cloth animation") with Provot's rigid impact zones (1997; Harmon et al. 2008) as the fail-safe:
 //
 //  1. proximity: every vertex–triangle and edge–edge pair within twice the pair's thickness at the
-//     start of the step and predicted to end closer than the thickness gets a normal impulse that
-//     stops it at the thickness (or, already closer, brings it a fraction ζ of the way back), and
-//     Coulomb friction from that impulse (the supports' rule: stick while |v_t| ≤ μs Δv_n, else
-//     lose μd Δv_n of tangential speed) — a resting pair is in contact at every step;
+//     start of the step and predicted to end closer than the thickness is a contact whose normal
+//     impulse stops it at the thickness (or, already closer, stops its approach and brings it a
+//     fraction ζ of the way back, in its positions only), with Coulomb friction (the supports'
+//     rule: stick while the friction impulse needed is ≤ μs times the normal one, else slide
+//     against μd times it). Contacts share particles (a lattice particle carries many surface
+//     vertices), so their impulses are solved together: projected Gauss–Seidel on each
+//     contact's accumulated impulse (λ_n ≥ 0; Catto 2005, "sequential impulses"), which can
+//     take back what an earlier contact over-applied — one pass of incremental impulses cannot,
+//     and leaves resting contact switching on and off between steps (engine/README.md §15);
 //  2. continuous detection: the path of the step, x(t) + τ h u (τ in [0, 1]), is tested for
 //     every pair (the coplanarity cubic, then the distance at its roots); a pair that meets gets
 //     the impulse that ends it a tenth of the thickness apart; repeated up to kCcdPasses times;
@@ -24,6 +29,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cstdint>
 #include <limits>
 #include <span>
 #include <vector>
@@ -50,7 +56,7 @@ struct CollisionBody {
   const CollisionSettings* settings;
   const State* start;          // the accepted state at t
   State* end;                  // the predicted state at t + h, corrected in place
-  std::vector<char>* touched;  // set for each particle a collision moved
+  std::vector<char>* touched;  // set (never cleared) for each particle a collision moved
 };
 
 /// What one solve did (one step's counts).
@@ -59,13 +65,17 @@ using CollisionReport = CollisionStats;
 class CollisionSolver {
  public:
   /// Corrects the bodies' predicted states over the step h. Bodies whose start or predicted
-  /// state is not finite are left to the guard.
-  CollisionReport solve(std::span<const CollisionBody> bodies, double h);
+  /// state is not finite are left to the guard. `again`: a second projection of the same step
+  /// (implicit Euler's, after its constrained solve), which the first one's impulses, already
+  /// in the state, do not warm-start; what it adds is kept with them for the next step.
+  CollisionReport solve(std::span<const CollisionBody> bodies, double h, bool again = false);
 
   static constexpr double kProximityFraction = 0.1;  // ζ, of the gap to the thickness per step
   static constexpr double kCcdSeparation = 0.1;      // of the thickness, after a CCD impulse
   static constexpr double kCcdTolerance = 0.01;      // of the thickness: "they meet"
   static constexpr int kCcdPasses = 8;
+  static constexpr int kContactIterations = 32;      // projected Gauss–Seidel sweeps, at most
+  static constexpr double kContactTolerance = 1e-9;  // m/s: a sweep changing less has converged
 
  private:
   struct Primitive {
@@ -104,17 +114,44 @@ class CollisionSolver {
     std::array<double, 4> beta;
     Eigen::Vector3d normal;
   };
-  // One vertex–face (points v, a, b, c) or edge–edge (p0, p1, q0, q1) pair of bodies a and b;
-  // start_distance caches their distance at the start of the step (NaN: not yet known).
+  // What a candidate pair keeps: its distance at the start of the step (NaN: not yet known),
+  // and the accumulated impulses of its proximity contact in the last step (N·s), which start
+  // the next step's solve (warm start: a resting contact needs the same impulses step after
+  // step, and starting from them the solve converges there instead of cycling).
+  struct PairCache {
+    double start = std::numeric_limits<double>::quiet_NaN();
+    std::int64_t solve = -1;  // the solve() that wrote the impulses
+    double normal = 0.0;
+    Eigen::Vector3d friction = Eigen::Vector3d::Zero();
+    double recovery = 0.0;
+  };
+  // One vertex–face (points v, a, b, c) or edge–edge (p0, p1, q0, q1) pair of bodies a and b.
   bool pair(Pass pass, const std::array<int, 4>& points, int body_a, int body_b, bool vertex_face,
-            double h, double& start_distance);
+            double h, PairCache& cache);
   static Closest closest(const std::array<Eigen::Vector3d, 4>& y, bool vertex_face);
   Stencil stencil(const std::array<int, 4>& points, const std::array<double, 4>& beta) const;
   Eigen::Vector3d relative(const Stencil& s, const Eigen::Matrix3Xd& velocity) const;
   // Applies the contact response for normal n: the relative normal speed brought to vn_target
-  // (or the restitution's), with friction, then `recovery` more (m/s) that moves positions only.
+  // (or the restitution's), with friction (a continuous-detection impulse, alone).
   bool respond(const Stencil& s, const Eigen::Vector3d& n, double vn_target, double vn0,
-               const Surface& surface, double recovery = 0.0);
+               const Surface& surface);
+  // A proximity contact and its accumulated impulses (N·s): normal λ_n ≥ 0 and friction λ_t on
+  // the velocities, λ_w ≥ 0 on the positions only (the recovery).
+  struct Contact {
+    Stencil stencil;
+    Eigen::Vector3d normal;
+    double target;    // relative normal velocity to reach at least, m/s
+    double recovery;  // relative normal path speed of the positions' share, m/s
+    double K;         // Σ α² / m: relative velocity change per unit impulse, 1/kg
+    const Surface* surface;
+    PairCache* cache;
+    double normal_impulse = 0.0;
+    Eigen::Vector3d friction_impulse = Eigen::Vector3d::Zero();
+    double recovery_impulse = 0.0;
+  };
+  double mass_weight(const Stencil& s) const;
+  void apply(const Stencil& s, const Eigen::Vector3d& P, Eigen::Matrix3Xd& into);
+  void solve_contacts(bool again);  // the proximity contacts' impulses, into u_ and w_
   bool pair_allowed(int body_a, int body_b) const;
   double pair_thickness(int body_a, int body_b) const;
   const Surface& pair_surface(int body_a, int body_b) const;
@@ -137,8 +174,9 @@ class CollisionSolver {
   BoxGrid triangle_grid_, edge_grid_;
   std::vector<Aabb> loose_vertex_boxes_, loose_triangle_boxes_, loose_edge_boxes_;
   std::vector<std::array<int, 2>> vt_pairs_, ee_pairs_;  // candidate pairs
-  std::vector<double> vt_start_, ee_start_;  // their distance at the start of the step, m
-  std::vector<double> displacement_;         // |h u| of each surface vertex in this pass, m
+  std::vector<PairCache> vt_cache_, ee_cache_;
+  std::int64_t solves_ = 0;           // solve() calls so far
+  std::vector<double> displacement_;  // |h u| of each surface vertex in this pass, m
   static constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
   bool candidates_valid_ = false;
   std::vector<Surface> surfaces_;   // pair surfaces, bodies × bodies
@@ -147,7 +185,8 @@ class CollisionSolver {
   Eigen::Matrix3Xd zone_recovery_;  // per zone root: Σ m w
   Eigen::VectorXd zone_mass_;
   std::vector<int> zone_pin_, zone_count_;
-  std::vector<Stencil> meeting_;  // pairs found meeting by the last detect pass
+  std::vector<Stencil> meeting_;   // pairs found meeting by the last detect pass
+  std::vector<Contact> contacts_;  // this step's proximity contacts
 };
 
 }  // namespace ressort::collide

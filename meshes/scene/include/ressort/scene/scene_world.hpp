@@ -44,8 +44,8 @@ void set_scene_state(const Scene& scene, World& world, const State& state);
 Energy scene_energy(const Scene& scene, const World& world);
 
 /// The distance from equilibrium: the largest of the bodies' World::residual() (each field on
-/// its own), dimensionless. Like World::residual(), it counts the supports' reactions but not
-/// the contact forces between bodies.
+/// its own), dimensionless. Like World::residual(), it counts the contact forces of the supports
+/// and of the collisions between and within bodies.
 Residual scene_residual(const Scene& scene, const World& world);
 
 /// The largest of the bodies' ω_max at the state they were added in, rad/s: the block-diagonal
