@@ -18,6 +18,19 @@ cmake_dependent_option(RESSORT_BUILD_COMPARE "Build ressort::compare, the Bullet
 cmake_dependent_option(RESSORT_BUILD_TOOLS "Build the ressort command-line tool (CLI11, fmt)"
                        ${PROJECT_IS_TOP_LEVEL} "RESSORT_BUILD_COMPARE" OFF)
 option(RESSORT_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+# ressort-playground (tools/playground/): a viewer on GLFW, libepoxy, Dear ImGui, EGL and libpng.
+# On by default only when those packages are found, so a machine without them still builds the
+# rest; only the playground links GL, never the engine.
+set(_ressort_playground_default OFF)
+if(PROJECT_IS_TOP_LEVEL AND RESSORT_BUILD_SCENE)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(RESSORT_PLAYGROUND_DEPS QUIET imgui glfw3 epoxy egl libpng)
+    set(_ressort_playground_default ${RESSORT_PLAYGROUND_DEPS_FOUND})
+  endif()
+endif()
+option(RESSORT_BUILD_PLAYGROUND "Build ressort-playground (GLFW, libepoxy, Dear ImGui, EGL, libpng)"
+       ${_ressort_playground_default})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -44,8 +57,13 @@ endif()
 if(RESSORT_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
+if(RESSORT_BUILD_PLAYGROUND)
+  # Not through tools/CMakeLists.txt: that one needs the Bullet chain, the playground only scene.
+  add_subdirectory(tools/playground)
+endif()
 message(STATUS "ressort: meshes ${RESSORT_BUILD_MESHES}, scene ${RESSORT_BUILD_SCENE}, "
-               "compare ${RESSORT_BUILD_COMPARE}, tools ${RESSORT_BUILD_TOOLS}, tests ${RESSORT_BUILD_TESTS}")
+               "compare ${RESSORT_BUILD_COMPARE}, tools ${RESSORT_BUILD_TOOLS}, "
+               "playground ${RESSORT_BUILD_PLAYGROUND}, tests ${RESSORT_BUILD_TESTS}")
 if(RESSORT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

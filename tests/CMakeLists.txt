@@ -21,6 +21,9 @@ if(RESSORT_BUILD_TOOLS)
   add_subdirectory(compare)  # compare_tests run the ressort command too
   add_subdirectory(bad_inputs)  # the catalogue of bad scenes and meshes, through the command
 endif()
+if(RESSORT_BUILD_PLAYGROUND)
+  add_subdirectory(playground)  # the headless mode's screenshot against the projected particles
+endif()
 add_subdirectory(benchmarks)
 
 # The installed package, used from an outside project (tests/consumer/, consumer_test.cmake).

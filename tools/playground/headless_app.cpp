@@ -1,0 +1,97 @@
+#include "headless_app.hpp"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "camera.hpp"
+#include "frame_stats.hpp"
+#include "headless_context.hpp"
+#include "panel.hpp"
+#include "png_file.hpp"
+#include "renderer.hpp"
+#include "sidecar.hpp"
+#include "view.hpp"
+
+namespace ressort::playground {
+namespace {
+
+/// ImGui with its OpenGL 3 renderer only: no platform backend, the display size and the frame
+/// time are set by hand.
+struct HeadlessImGui {
+  HeadlessImGui(int width, int height) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;  // a headless run leaves no imgui.ini behind
+    io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
+    ImGui::StyleColorsDark();
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+  }
+  ~HeadlessImGui() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui::DestroyContext();
+  }
+  HeadlessImGui(const HeadlessImGui&) = delete;
+  HeadlessImGui& operator=(const HeadlessImGui&) = delete;
+};
+
+}  // namespace
+
+int run_headless(const Options& options, Simulation& sim) {
+  std::unique_ptr<HeadlessContext> context;
+  try {
+    context = std::make_unique<HeadlessContext>(options.width, options.height);
+  } catch (const NoContextError& e) {
+    std::cerr << "ressort-playground: no headless GL context: " << e.what() << '\n';
+    return exit_no_context;
+  }
+  Renderer renderer;
+  const Eigen::AlignedBox3d bounds = view_bounds(sim);
+  renderer.set_colliders(sim.scene(), bounds);
+  OrbitCamera camera;
+  camera.frame(bounds);
+  const double aspect = static_cast<double>(options.width) / options.height;
+  std::unique_ptr<HeadlessImGui> imgui;
+  if (options.panel) imgui = std::make_unique<HeadlessImGui>(options.width, options.height);
+
+  FrameStats stats;
+  const std::string renderer_name = context->renderer();
+  for (int frame = 0; frame < options.frames; ++frame) {
+    const double t0 = now_s();
+    sim.frame(options.frame_dt);
+    const double t1 = now_s();
+    renderer.draw(sim.world(), camera.view_projection(aspect), camera.eye(), options.width,
+                  options.height, std::nullopt);
+    if (imgui) {
+      ImGui::GetIO().DeltaTime = static_cast<float>(options.frame_dt);
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui::NewFrame();
+      const PanelActions actions = draw_panel(sim, stats, renderer_name);
+      (void)actions;  // nobody clicks in a headless run
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
+    glFinish();  // the drawing time includes llvmpipe's rasterization, not just the submission
+    stats.add(t1 - t0, now_s() - t1);
+  }
+
+  if (!options.screenshot.empty()) write_png(options.screenshot, context->read_pixels());
+  if (!options.sidecar.empty()) {
+    write_sidecar(options.sidecar, options.width, options.height, camera.view_projection(aspect),
+                  renderer.drawn_positions());
+  }
+  const double physics_ms = 1e3 * stats.median_physics();
+  const double draw_ms = 1e3 * stats.median_draw();
+  std::printf(
+      "ressort-playground: %d frames of %s (%d particles) at %dx%d on %s: median physics %.2f "
+      "ms, drawing %.2f ms per frame (%.1f fps)\n",
+      options.frames, sim.scene().name.c_str(), sim.scene().model.size(), options.width,
+      options.height, renderer_name.c_str(), physics_ms, draw_ms, 1e3 / (physics_ms + draw_ms));
+  return exit_ok;
+}
+
+}  // namespace ressort::playground

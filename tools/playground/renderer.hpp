@@ -1,0 +1,67 @@
+#pragma once
+/// \file
+/// OpenGL 3.3 core drawing of a world: every body's surface with per-vertex normals, lit on both
+/// sides, the scene's colliders, and the grab spring. Needs a current context (window or EGL);
+/// GL functions come from libepoxy.
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <epoxy/gl.h>
+
+#include "collider_mesh.hpp"
+#include "ressort/scene/scene.hpp"
+#include "ressort/world.hpp"
+
+namespace ressort::playground {
+
+/// The clear colour, 0–1 (also what the test takes for "no cloth here").
+inline constexpr std::array<float, 3> background_rgb = {0.16f, 0.18f, 0.22f};
+
+class Renderer {
+ public:
+  /// Compiles the shaders; throws std::runtime_error with the GL log if they do not compile.
+  Renderer();
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// The colliders of `scene` (at their t = 0 poses; moving ones are offset by velocity · t when
+  /// drawn), sized for a scene within `bounds`.
+  void set_colliders(const scene::Scene& scene, const Eigen::AlignedBox3d& bounds);
+
+  /// Draws the world into the current framebuffer's w × h viewport. `grab_target`: where the
+  /// mouse spring pulls (m), drawn as a line to the grabbed point.
+  void draw(const World& world, const Eigen::Matrix4f& view_projection, const Eigen::Vector3d& eye,
+            int width, int height, const std::optional<Eigen::Vector3d>& grab_target);
+
+  /// The surface vertex positions (m, 3 floats each) drawn by the last draw(), body by body in
+  /// world.bodies() order: what a screenshot shows.
+  const std::vector<std::vector<float>>& drawn_positions() const { return positions_; }
+
+ private:
+  struct Buffers {
+    GLuint vao = 0, positions = 0, normals = 0, indices = 0;
+    int vertices = 0, index_count = 0;
+  };
+  struct ColliderBuffers {
+    Buffers buffers;
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  };
+  void sync_bodies(const World& world);
+  static void release(Buffers& buffers);
+
+  GLuint program_ = 0;
+  GLint u_view_projection_ = -1, u_offset_ = -1, u_eye_ = -1, u_front_ = -1, u_back_ = -1,
+        u_two_sided_ = -1, u_checker_ = -1, u_flat_ = -1;
+  std::vector<BodyId> bodies_;
+  std::vector<Buffers> body_buffers_;
+  std::vector<ColliderBuffers> colliders_;
+  Buffers line_;
+  std::vector<std::vector<float>> positions_;
+  std::vector<float> normals_;
+};
+
+}  // namespace ressort::playground

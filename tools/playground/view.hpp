@@ -1,0 +1,15 @@
+#pragma once
+/// \file
+/// Where the camera starts: the scene's initial bounds, grown so that a hanging or falling body
+/// stays in view.
+
+#include "camera.hpp"
+#include "simulation.hpp"
+
+namespace ressort::playground {
+
+/// The box the camera frames at start and on F: the initial positions' bounds grown by 20% of
+/// their size on every side (at least 0.1 m), and down to a floor the scene has below it.
+Eigen::AlignedBox3d view_bounds(const Simulation& sim);
+
+}  // namespace ressort::playground

@@ -1,0 +1,198 @@
+#include "window_app.hpp"
+
+// GL comes from libepoxy: GLFW must not include the system's GL header, or epoxy's clashes.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <epoxy/gl.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <optional>
+
+#include "camera.hpp"
+#include "frame_stats.hpp"
+#include "panel.hpp"
+#include "renderer.hpp"
+#include "view.hpp"
+
+namespace ressort::playground {
+namespace {
+
+/// The mouse: a left press on a body grabs it, elsewhere orbits; right or middle pans.
+class Mouse {
+ public:
+  void update(GLFWwindow* window, Simulation& sim, OrbitCamera& camera) {
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(window, &x, &y);
+    int width = 1, height = 1;
+    glfwGetWindowSize(window, &width, &height);
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool left = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    const bool pan = glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
+                     glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_MIDDLE) == GLFW_PRESS;
+    const double dx = x - last_x_, dy = y - last_y_;
+    last_x_ = x;
+    last_y_ = y;
+    World& world = sim.world();
+
+    if (left && mode_ == Mode::none && !io.WantCaptureMouse) {
+      const Ray ray = camera.ray_through(x, y, width, height);
+      if (const std::optional<SurfaceHit> hit = world.raycast(ray)) {
+        // The grab spring pulls about the body's weight at 0.5 m: k = 20 N/m per kg of body,
+        // soft enough for the explicit integrators at the scenes' steps (for a 1 kg cloth of
+        // 1024 particles, ω = √(k / m_triangle) ≈ 80 rad/s, h ω ≈ 0.3 at h = 1/240 s), and
+        // damped to about 0.3 of critical on the triangle's corners.
+        const Model& model = world.model(hit->body);
+        const double mass = model.mass.sum();
+        const double k = 20.0 * mass;
+        const double corner_mass = 3.0 * mass / std::max(model.size(), 1);
+        world.grab(ray, k, 0.6 * std::sqrt(k * corner_mass));
+        grab_normal_ = (camera.target - camera.eye()).normalized();
+        grab_target_ = hit->point;
+        mode_ = Mode::grab;
+      } else {
+        mode_ = Mode::orbit;
+      }
+    } else if (!left && mode_ != Mode::none) {
+      if (mode_ == Mode::grab) world.release();
+      mode_ = Mode::none;
+      grab_target_.reset();
+    }
+
+    if (mode_ == Mode::grab && world.grabbed()) {
+      // The target follows the cursor on the plane through the grab point facing the camera.
+      const Ray ray = camera.ray_through(x, y, width, height);
+      const double denominator = grab_normal_.dot(ray.direction);
+      if (std::abs(denominator) > 1e-9) {
+        const double s = grab_normal_.dot(*grab_target_ - ray.origin) / denominator;
+        if (s > 0.0) grab_target_ = ray.origin + s * ray.direction;
+      }
+      world.move_grab(*grab_target_);
+    } else if (mode_ == Mode::orbit) {
+      camera.orbit(dx, dy);
+    }
+    if (pan && !io.WantCaptureMouse) camera.pan(dx, dy, height);
+    if (!io.WantCaptureMouse && io.MouseWheel != 0.0f) camera.zoom(io.MouseWheel);
+  }
+
+  const std::optional<Eigen::Vector3d>& grab_target() const { return grab_target_; }
+  void drop() {
+    mode_ = Mode::none;
+    grab_target_.reset();
+  }
+
+ private:
+  enum class Mode { none, orbit, grab };
+  Mode mode_ = Mode::none;
+  double last_x_ = 0.0, last_y_ = 0.0;
+  Eigen::Vector3d grab_normal_ = Eigen::Vector3d::UnitZ();
+  std::optional<Eigen::Vector3d> grab_target_;
+};
+
+bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
+
+}  // namespace
+
+int run_window(const Options& options, Simulation& sim) {
+  if (!glfwInit()) {
+    std::cerr << "ressort-playground: cannot open a window (no display?); try --headless\n";
+    return exit_no_context;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_SAMPLES, 4);
+  const std::string title = "ressort playground: " + sim.scene().name;
+  GLFWwindow* window =
+      glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
+  if (window == nullptr) {
+    std::cerr << "ressort-playground: cannot make an OpenGL 3.3 core window\n";
+    glfwTerminate();
+    return exit_no_context;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+  int exit_code = exit_ok;
+  {
+    Renderer renderer;
+    const std::string renderer_name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const Eigen::AlignedBox3d bounds = view_bounds(sim);
+    renderer.set_colliders(sim.scene(), bounds);
+    OrbitCamera camera;
+    camera.frame(bounds);
+    Mouse mouse;
+    FrameStats stats;
+    bool show_panel = true, show_help = false;
+    double last = now_s();
+    while (!glfwWindowShouldClose(window)) {
+      glfwPollEvents();
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+
+      bool reset = false, step = false;
+      if (!ImGui::GetIO().WantCaptureKeyboard) {
+        if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
+        if (pressed(GLFW_KEY_SPACE)) sim.paused = !sim.paused;
+        if (pressed(GLFW_KEY_N)) step = true;
+        if (pressed(GLFW_KEY_R)) reset = true;
+        if (pressed(GLFW_KEY_F)) camera.frame(view_bounds(sim));
+        if (pressed(GLFW_KEY_TAB)) show_panel = !show_panel;
+        if (pressed(GLFW_KEY_H)) show_help = !show_help;
+      }
+      if (show_panel) {
+        const PanelActions actions = draw_panel(sim, stats, renderer_name);
+        reset = reset || actions.reset;
+        step = step || actions.step;
+      }
+      draw_help(show_help);
+      if (reset) {
+        sim.reset();
+        mouse.drop();
+      }
+      mouse.update(window, sim, camera);
+
+      // A frame advances the world by the wall-clock time since the last one (at most 0.1 s: a
+      // stall, e.g. dragging the window, does not make the world jump).
+      const double now = now_s();
+      const double frame_dt = std::min(now - last, 0.1);
+      last = now;
+      const double t0 = now_s();
+      if (step) {
+        sim.single_step();
+      } else {
+        sim.frame(frame_dt);
+      }
+      const double t1 = now_s();
+      int width = 0, height = 0;
+      glfwGetFramebufferSize(window, &width, &height);
+      if (width > 0 && height > 0) {
+        renderer.draw(sim.world(), camera.view_projection(static_cast<double>(width) / height),
+                      camera.eye(), width, height, mouse.grab_target());
+      }
+      ImGui::Render();
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      // Drawing time without the swap: the swap waits for the display's refresh.
+      stats.add(t1 - t0, now_s() - t1);
+      glfwSwapBuffers(window);
+    }
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return exit_code;
+}
+
+}  // namespace ressort::playground
