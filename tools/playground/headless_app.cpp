@@ -60,7 +60,8 @@ int run_headless(const Options& options, Simulation& sim) {
 
   FrameStats stats;
   const std::string renderer_name = context->renderer();
-  for (int frame = 0; frame < options.frames; ++frame) {
+  const int frames = options.frames.value_or(60);
+  for (int frame = 0; frame < frames; ++frame) {
     const double t0 = now_s();
     sim.frame(options.frame_dt);
     const double t1 = now_s();
@@ -89,8 +90,8 @@ int run_headless(const Options& options, Simulation& sim) {
   std::printf(
       "ressort-playground: %d frames of %s (%d particles) at %dx%d on %s: median physics %.2f "
       "ms, drawing %.2f ms per frame (%.1f fps)\n",
-      options.frames, sim.scene().name.c_str(), sim.scene().model.size(), options.width,
-      options.height, renderer_name.c_str(), physics_ms, draw_ms, 1e3 / (physics_ms + draw_ms));
+      frames, sim.scene().name.c_str(), sim.scene().model.size(), options.width, options.height,
+      renderer_name.c_str(), physics_ms, draw_ms, 1e3 / (physics_ms + draw_ms));
   return exit_ok;
 }
 

@@ -25,7 +25,7 @@ std::string usage() {
          "  --set POINTER=VALUE  override a scene value, e.g. /mesh/file=cloth_quad_64x64.obj\n"
          "  --size WxH           framebuffer size in pixels (default 960x640)\n"
          "  --headless           render through EGL without a display (Mesa surfaceless)\n"
-         "  --frames N           headless: frames to step and draw (default 60)\n"
+         "  --frames N           frames to step and draw, then quit (headless default 60)\n"
          "  --screenshot FILE    headless: write the last frame as PNG\n"
          "  --sidecar FILE       headless: write the view-projection and drawn vertices\n"
          "  --panel              headless: draw the ImGui panel too\n"

@@ -25,10 +25,11 @@ class UsageError : public std::runtime_error {
 };
 
 struct Options {
-  std::filesystem::path file;        ///< scene (.json) or mesh (anything else assimp reads)
-  std::vector<std::string> sets;     ///< scene overrides "POINTER=VALUE" (scene files only)
-  bool headless = false;             ///< EGL surfaceless + FBO instead of a window
-  int frames = 60;                   ///< headless: frames to step and draw (≥ 1)
+  std::filesystem::path file;     ///< scene (.json) or mesh (anything else assimp reads)
+  std::vector<std::string> sets;  ///< scene overrides "POINTER=VALUE" (scene files only)
+  bool headless = false;          ///< EGL surfaceless + FBO instead of a window
+  /// Frames to step and draw (≥ 1), then quit; headless default 60, a window runs until closed.
+  std::optional<int> frames;
   std::filesystem::path screenshot;  ///< headless: PNG of the last frame (empty: none)
   std::filesystem::path sidecar;     ///< headless: view-projection and drawn vertices (text)
   bool panel = false;                ///< headless: draw the ImGui panel into the screenshot

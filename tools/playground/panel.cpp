@@ -75,6 +75,11 @@ PanelActions draw_panel(Simulation& sim, const FrameStats& stats, const std::str
     ImGui::TextColored(warning_colour, "warning: %s", sim.stability_warning().c_str());
     ImGui::PopTextWrapPos();
   }
+  if (sim.dropped_fraction() > 0.01) {
+    ImGui::TextColored(warning_colour,
+                       "slower than real time: %.0f%% of the frame time dropped (max substeps)",
+                       100.0 * sim.dropped_fraction());
+  }
   if (const std::string refusal = sim.refusal(); !refusal.empty()) {
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(error_colour, "frozen: %s (press R)", refusal.c_str());

@@ -18,6 +18,7 @@ void main() {
   world_position = position + offset;
   world_normal = normal;
   gl_Position = view_projection * vec4(world_position, 1.0);
+  gl_PointSize = 4.0;  // particles of a network without a surface
 }
 )";
 
@@ -164,7 +165,15 @@ void Renderer::sync_bodies(const World& world) {
     make_buffers(b.vao, b.positions, b.normals);
     const auto& triangles = world.triangles(body);
     std::vector<GLuint> indices;
-    indices.reserve(triangles.size() * 3);
+    // A network without a surface (a scene that lists its particles) is drawn as its springs
+    // and particles instead.
+    b.network = triangles.empty();
+    if (b.network) {
+      for (const Spring& spring : world.model(body).springs) {
+        indices.push_back(static_cast<GLuint>(spring.i));
+        indices.push_back(static_cast<GLuint>(spring.j));
+      }
+    }
     for (const auto& t : triangles) {
       for (int corner : t) indices.push_back(static_cast<GLuint>(corner));
     }
@@ -172,7 +181,7 @@ void Renderer::sync_bodies(const World& world) {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.indices);  // recorded in the bound VAO
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(GLuint)),
                  indices.data(), GL_STATIC_DRAW);
-    b.vertices = world.surface_vertex_count(body);
+    b.vertices = b.network ? world.model(body).size() : world.surface_vertex_count(body);
     b.index_count = static_cast<int>(indices.size());
     body_buffers_.push_back(b);
     positions_.emplace_back(static_cast<std::size_t>(3 * b.vertices));
@@ -188,6 +197,7 @@ void Renderer::draw(const World& world, const Eigen::Matrix4f& view_projection,
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);  // a cloth has two sides to show
+  glEnable(GL_PROGRAM_POINT_SIZE);
   glUseProgram(program_);
   glUniformMatrix4fv(u_view_projection_, 1, GL_FALSE, view_projection.data());  // column-major
   glUniform3f(u_eye_, static_cast<float>(eye.x()), static_cast<float>(eye.y()),
@@ -218,11 +228,27 @@ void Renderer::draw(const World& world, const Eigen::Matrix4f& view_projection,
     const Buffers& b = body_buffers_[k];
     std::vector<float>& positions = positions_[k];
     normals_.resize(positions.size());
+    glBindVertexArray(b.vao);
+    if (b.network) {
+      const Eigen::Matrix3Xd& x = world.state(bodies_[k]).x;
+      for (Eigen::Index i = 0; i < x.cols(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+          positions[static_cast<std::size_t>(3 * i + c)] = static_cast<float>(x(c, i));
+        }
+      }
+      upload(b.positions, positions, GL_STREAM_DRAW);
+      glUniform1i(u_flat_, 1);
+      glUniform3f(u_front_, 0.8f, 0.82f, 0.86f);
+      glDrawElements(GL_LINES, b.index_count, GL_UNSIGNED_INT, nullptr);
+      glUniform3f(u_front_, 0.93f, 0.5f, 0.22f);
+      glDrawArrays(GL_POINTS, 0, b.vertices);
+      glUniform1i(u_flat_, 0);
+      continue;
+    }
     world.surface_positions(bodies_[k], positions, true);
     world.surface_normals(bodies_[k], normals_, true);
     upload(b.positions, positions, GL_STREAM_DRAW);
     upload(b.normals, normals_, GL_STREAM_DRAW);
-    glBindVertexArray(b.vao);
     glDrawElements(GL_TRIANGLES, b.index_count, GL_UNSIGNED_INT, nullptr);
   }
 

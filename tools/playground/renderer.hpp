@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// OpenGL 3.3 core drawing of a world: every body's surface with per-vertex normals, lit on both
-/// sides, the scene's colliders, and the grab spring. Needs a current context (window or EGL);
+/// sides (a network without a surface: its springs and particles), the scene's colliders, and
+/// the grab spring. Needs a current context (window or EGL);
 /// GL functions come from libepoxy.
 
 #include <Eigen/Core>
@@ -37,14 +38,15 @@ class Renderer {
   void draw(const World& world, const Eigen::Matrix4f& view_projection, const Eigen::Vector3d& eye,
             int width, int height, const std::optional<Eigen::Vector3d>& grab_target);
 
-  /// The surface vertex positions (m, 3 floats each) drawn by the last draw(), body by body in
-  /// world.bodies() order: what a screenshot shows.
+  /// The surface vertex positions (m, 3 floats each; a body without a surface: its particles)
+  /// drawn by the last draw(), body by body in world.bodies() order: what a screenshot shows.
   const std::vector<std::vector<float>>& drawn_positions() const { return positions_; }
 
  private:
   struct Buffers {
     GLuint vao = 0, positions = 0, normals = 0, indices = 0;
     int vertices = 0, index_count = 0;
+    bool network = false;  // no surface: springs as lines, particles as points
   };
   struct ColliderBuffers {
     Buffers buffers;

@@ -177,7 +177,11 @@ void Simulation::reset() {
 
 void Simulation::frame(double frame_dt) {
   if (paused) return;
-  world_.step(frame_dt);
+  const FrameReport& report = world_.step(frame_dt);
+  if (frame_dt > 0.0) {
+    constexpr double weight = 1.0 / 60.0;  // exponential average over about a second of frames
+    dropped_fraction_ += weight * (report.dropped_time / frame_dt - dropped_fraction_);
+  }
   record_after_step();
 }
 

@@ -73,6 +73,9 @@ class Simulation {
   const std::vector<float>& energy_history() const { return energy_; }
   /// The guard's refusals and resets, newest last (bounded).
   const std::deque<EventLine>& events() const { return events_; }
+  /// Fraction of the last ~second of frame time that max_substeps dropped (0–1): the world runs
+  /// slower than real time when it is above 0.
+  double dropped_fraction() const { return dropped_fraction_; }
   /// The predicted stability warning for the current parameters, or empty.
   const std::string& stability_warning() const { return warning_; }
   /// The world's status line when it refuses to step (BlowUpPolicy::refuse), or empty.
@@ -92,6 +95,7 @@ class Simulation {
   std::vector<float> energy_;
   std::deque<EventLine> events_;
   std::string warning_;
+  double dropped_fraction_ = 0.0;
 };
 
 }  // namespace ressort::playground

@@ -8,8 +8,9 @@
 
 namespace ressort::playground {
 
-/// The box the camera frames at start and on F: the initial positions' bounds grown by 20% of
-/// their size on every side (at least 0.1 m), and down to a floor the scene has below it.
+/// The box the camera frames at start and on F: the initial positions' and the bounded
+/// colliders' (spheres, boxes, capsules) bounds, grown by 20% of their size on every side (at
+/// least 0.1 m).
 Eigen::AlignedBox3d view_bounds(const Simulation& sim);
 
 }  // namespace ressort::playground

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <optional>
 
@@ -134,7 +135,8 @@ int run_window(const Options& options, Simulation& sim) {
     FrameStats stats;
     bool show_panel = true, show_help = false;
     double last = now_s();
-    while (!glfwWindowShouldClose(window)) {
+    for (std::int64_t frame = 0; !glfwWindowShouldClose(window); ++frame) {
+      if (options.frames && frame >= *options.frames) break;
       glfwPollEvents();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
