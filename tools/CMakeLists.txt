@@ -25,4 +25,6 @@ target_link_libraries(ressort PRIVATE ressort::meshes)
 target_sources(ressort PRIVATE ressort/compare_command.cpp ressort/sweep_command.cpp
                                ressort/study_outputs.cpp)
 target_link_libraries(ressort PRIVATE ressort::compare)
+# `ressort sweep --submit slurm`: the sweep as a Slurm job array and a merge job (sbatch).
+target_sources(ressort PRIVATE ressort/slurm_submit.cpp)
 target_compile_definitions(ressort PRIVATE RESSORT_PLOTS_DIR="${PROJECT_SOURCE_DIR}/tools/plots")

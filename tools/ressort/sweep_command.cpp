@@ -73,15 +73,18 @@ std::string optional_number(const std::optional<double>& v, const char* format =
   return v ? fmt::format(fmt::runtime(format), *v) : "-";
 }
 
-/// The canonical command line of a sweep, recorded in run_info.json.
-std::string command_line(const SweepCommandOptions& o, double dt_max, int threads) {
-  std::string c = "ressort sweep " + o.scene + " --integrators " + o.integrators;
-  if (o.bullet) c += " --bullet --bullet-modes " + o.bullet_modes;
+/// The canonical command line of a sweep, recorded in run_info.json; with `shell`, the free-form
+/// values are quoted for sh and `program` is run (the Slurm scripts: slurm_submit.hpp).
+std::string command_line(const SweepCommandOptions& o, double dt_max, const std::string& threads,
+                         const std::string& program = "ressort", bool shell = false) {
+  const auto q = [shell](const std::string& s) { return shell ? shell_quote(s) : s; };
+  std::string c = program + " sweep " + q(o.scene) + " --integrators " + q(o.integrators);
+  if (o.bullet) c += " --bullet --bullet-modes " + q(o.bullet_modes);
   c += fmt::format(" --dt-max {:.17g} --halvings {} --repeats {} --threads {}", dt_max, o.halvings,
                    o.repeats, threads);
   if (!o.shard.empty()) c += " --shard " + o.shard;
   c += fmt::format(" --reference-tolerance {:g}", o.reference_tolerance);
-  for (const std::string& s : o.sets) c += " --set " + s;
+  for (const std::string& s : o.sets) c += " --set " + q(s);
   return c;
 }
 
@@ -194,10 +197,15 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions& options) {
       ->type_name("DIR...");
   cmd->add_option("--out", options.out, "Output directory (default: out/<scene stem>_sweep)")
       ->type_name("DIR");
+  add_submit_options(*cmd, options.submit);
   return cmd;
 }
 
 int sweep_command(const SweepCommandOptions& options) {
+  if (const std::string why = check_submit_options(options.submit, !options.out.empty(),
+                                                   !options.shard.empty(), !options.merge.empty());
+      !why.empty())
+    return error(exit_bad_input, why);
   if (!options.merge.empty()) {
     if (!options.scene.empty())
       return error(exit_bad_input, "sweep --merge takes shard directories, not a SCENE");
@@ -265,8 +273,26 @@ int sweep_command(const SweepCommandOptions& options) {
     return error(exit_bad_input, e.what());
   }
 
+  if (options.submit.requested()) {
+    // The shards run the same sweep, from any working directory.
+    SweepCommandOptions shard = options;
+    shard.scene = std::filesystem::absolute(options.scene).string();
+    ShardedSweep job;
+    job.scene_name = scene->source.stem().string();
+    job.out = std::filesystem::absolute(*out);
+    job.command = [&](const std::string& program, const std::string& slice,
+                      const std::string& threads) {
+      shard.shard = slice;
+      return command_line(shard, settings.dt_max, threads, program, true);
+    };
+    job.threads_given = options.threads > 0;
+    job.threads = options.threads;
+    job.runs = settings.runs.size() * static_cast<std::size_t>(settings.halvings + 1);
+    return submit_sweep(options.submit, job);
+  }
+
   compare::SweepProvenance provenance;
-  provenance.command = command_line(options, settings.dt_max, settings.threads);
+  provenance.command = command_line(options, settings.dt_max, std::to_string(settings.threads));
   provenance.scene = scene->source;
   provenance.reference_tolerance = settings.reference_tolerance;
   for (const compare::RunSpec& r : settings.runs)

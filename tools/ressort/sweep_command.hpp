@@ -3,10 +3,13 @@
 /// `ressort sweep SCENE`: the work-precision study (compare/README.md §11) — every scheme at
 /// h = dt-max, dt-max / 2, …, timed and scored against the reference, written as
 /// work_precision.csv, orders.csv, run_info.json and work_precision.png/.svg; `--shard I/N` runs
-/// one slice of it and `--merge DIR...` joins the slices.
+/// one slice of it and `--merge DIR...` joins the slices; `--submit slurm --shards N` submits it
+/// as a job array of N shards and a merge job (slurm_submit.hpp).
 
 #include <string>
 #include <vector>
+
+#include "slurm_submit.hpp"
 
 namespace CLI {
 class App;
@@ -30,6 +33,7 @@ struct SweepCommandOptions {
   std::vector<std::string> sets;       ///< --set POINTER=VALUE scene overrides
   std::vector<std::string> merge;      ///< --merge DIR...: shard directories to join
   std::string out;                     ///< --out: output directory, default out/<stem>_sweep
+  SubmitOptions submit;                ///< --submit, --shards, --slurm-option
 };
 
 /// Adds the `sweep` subcommand to `app`, filling `options` when it is parsed.
