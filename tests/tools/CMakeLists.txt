@@ -53,3 +53,13 @@ target_compile_definitions(output_safety_tests PRIVATE
   RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
 add_dependencies(output_safety_tests ressort)
 gtest_discover_tests(output_safety_tests DISCOVERY_TIMEOUT 60)
+
+# `ressort sweep --submit slurm` on a one-node Slurm it starts (slurmctld, slurmd, munged; skipped
+# when not root or they are not installed). RESOURCE_LOCK: one such cluster at a time.
+add_executable(slurm_tests slurm_test.cpp)
+target_link_libraries(slurm_tests PRIVATE GTest::gtest_main ressort_warnings)
+target_compile_definitions(slurm_tests PRIVATE
+  RESSORT_CLI="$<TARGET_FILE:ressort>"
+  RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
+add_dependencies(slurm_tests ressort)
+gtest_discover_tests(slurm_tests DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK slurm TIMEOUT 300)
