@@ -76,9 +76,11 @@ PanelActions draw_panel(Simulation& sim, const FrameStats& stats, const std::str
     ImGui::PopTextWrapPos();
   }
   if (sim.dropped_fraction() > 0.01) {
+    ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(warning_colour,
                        "slower than real time: %.0f%% of the frame time dropped (max substeps)",
                        100.0 * sim.dropped_fraction());
+    ImGui::PopTextWrapPos();
   }
   if (const std::string refusal = sim.refusal(); !refusal.empty()) {
     ImGui::PushTextWrapPos(0.0f);
