@@ -10,8 +10,9 @@ target_compile_definitions(playground_tests PRIVATE
   RESSORT_PLAYGROUND="$<TARGET_FILE:ressort-playground>"
   RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
 add_dependencies(playground_tests ressort-playground)
-# Mesa (llvmpipe, its EGL vendor) keeps allocations until exit that LeakSanitizer reports in the
-# asan preset; lsan.supp names those libraries only, so a leak of ours is still reported.
+# Under the asan preset the playground runs instrumented; lsan.supp names Mesa's libraries only
+# (a safety net: Debian 12's Mesa reports nothing), so a leak of ours is still reported. About 5 s
+# under ASan.
 gtest_discover_tests(playground_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS playground TIMEOUT 120
              ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")

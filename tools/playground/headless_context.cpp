@@ -72,7 +72,9 @@ HeadlessContext::~HeadlessContext() {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
   }
-  if (display_ != EGL_NO_DISPLAY) eglTerminate(display_);
+  // No eglTerminate: it makes Mesa dlclose its driver, and LeakSanitizer then reports the
+  // driver's caches from an "unknown module" that no suppression can name; the process ends
+  // right after.
 }
 
 Image HeadlessContext::read_pixels() const {
