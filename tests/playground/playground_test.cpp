@@ -230,6 +230,57 @@ TEST_F(PlaygroundHeadless, PanelIsDrawnIntoTheScreenshot) {
   EXPECT_EQ(bottom_right, 0);
 }
 
+// A drag on the cloth, written as the window would record it: a grab ray through the cloth's
+// middle, the target moved along a path for 14 frames, the release, 30 frames of 1/60 s. A first
+// run plays it and records what it played with the final state's hash; replaying that recording
+// must end in the same state bit for bit (the playground exits 1 otherwise).
+TEST_F(PlaygroundHeadless, ReplayedDragEndsInTheRecordedState) {
+  auto h = [](double x) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%a", x);
+    return std::string(text);
+  };
+  const fs::path script = dir_ / "drag.txt", recording = dir_ / "recording.txt";
+  {
+    std::ofstream out(script);
+    out << "ressort-playground-input 1\n";
+    for (int frame = 0; frame < 30; ++frame) {
+      if (frame == 2) {
+        out << "grab " << h(0.0) << ' ' << h(0.5) << ' ' << h(2.0) << ' ' << h(0.0) << ' ' << h(0.0)
+            << ' ' << h(-1.0) << ' ' << h(20.0) << ' ' << h(0.1) << '\n';
+      }
+      if (frame > 2 && frame < 16) {
+        const double s = frame - 2;
+        out << "move " << h(0.02 * s) << ' ' << h(0.5 + 0.01 * s) << ' ' << h(0.03 * s) << '\n';
+      }
+      if (frame == 16) out << "release\n";
+      out << "frame " << h(1.0 / 60.0) << '\n';
+    }
+  }
+  const std::string scene = std::string(RESSORT_SCENES_DIR) + "/hanging_cloth.json --headless ";
+  const RunResult first = run_playground(
+      scene + "--replay " + script.string() + " --record " + recording.string(), dir_);
+  if (first.exit_code == exit_no_context) GTEST_SKIP() << "no EGL context: " << first.output;
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  std::ifstream in(recording);
+  std::string line, last;
+  int grabs = 0, moves = 0;
+  while (std::getline(in, line)) {
+    grabs += line.rfind("grab ", 0) == 0;
+    moves += line.rfind("move ", 0) == 0;
+    last = line;
+  }
+  EXPECT_EQ(grabs, 1);
+  EXPECT_EQ(moves, 13);
+  ASSERT_EQ(last.rfind("end 30 ", 0), 0u) << last;
+  const std::string hash = last.substr(7);
+
+  const RunResult second = run_playground(scene + "--replay " + recording.string(), dir_);
+  ASSERT_EQ(second.exit_code, 0) << second.output;
+  EXPECT_NE(second.output.find("ends in the recorded state " + hash), std::string::npos)
+      << second.output;
+}
+
 TEST_F(PlaygroundHeadless, BadInputIsOneLineAndExitTwo) {
   const RunResult missing =
       run_playground((dir_ / "no_such_scene.json").string() + " --headless", dir_);

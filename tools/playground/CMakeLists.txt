@@ -14,6 +14,7 @@ add_library(ressort_playground STATIC
   collider_mesh.cpp
   frame_stats.cpp
   headless_context.cpp
+  input_log.cpp
   options.cpp
   panel.cpp
   png_file.cpp

@@ -10,6 +10,7 @@
 #include "camera.hpp"
 #include "frame_stats.hpp"
 #include "headless_context.hpp"
+#include "input_log.hpp"
 #include "panel.hpp"
 #include "png_file.hpp"
 #include "renderer.hpp"
@@ -60,10 +61,22 @@ int run_headless(const Options& options, Simulation& sim) {
 
   FrameStats stats;
   const std::string renderer_name = context->renderer();
-  const int frames = options.frames.value_or(60);
-  for (int frame = 0; frame < frames; ++frame) {
+  std::optional<Recording> recording;
+  if (!options.replay.empty()) recording = read_recording(options.replay);
+  std::unique_ptr<InputRecorder> recorder;
+  if (!options.record.empty()) {
+    recorder = std::make_unique<InputRecorder>(options.record);
+    sim.record_to(recorder.get());
+  }
+  const std::int64_t frames = recording ? recording->frames : options.frames.value_or(60);
+  std::size_t next_line = 0;
+  for (std::int64_t frame = 0; frame < frames; ++frame) {
     const double t0 = now_s();
-    sim.frame(options.frame_dt);
+    if (recording) {
+      next_line = replay_frame(sim, *recording, next_line);
+    } else {
+      sim.frame(options.frame_dt);
+    }
     const double t1 = now_s();
     renderer.draw(sim.world(), camera.view_projection(aspect), camera.eye(), options.width,
                   options.height, std::nullopt);
@@ -85,13 +98,29 @@ int run_headless(const Options& options, Simulation& sim) {
     write_sidecar(options.sidecar, options.width, options.height, camera.view_projection(aspect),
                   renderer.drawn_positions());
   }
+  const std::uint64_t hash = state_hash(sim.world());
+  if (recorder) {
+    sim.record_to(nullptr);
+    recorder->finish(sim.played(), hash);
+  }
   const double physics_ms = 1e3 * stats.median_physics();
   const double draw_ms = 1e3 * stats.median_draw();
   std::printf(
       "ressort-playground: %d frames of %s (%d particles) at %dx%d on %s: median physics %.2f "
       "ms, drawing %.2f ms per frame (%.1f fps)\n",
-      frames, sim.scene().name.c_str(), sim.scene().model.size(), options.width, options.height,
-      renderer_name.c_str(), physics_ms, draw_ms, 1e3 / (physics_ms + draw_ms));
+      static_cast<int>(frames), sim.scene().name.c_str(), sim.scene().model.size(), options.width,
+      options.height, renderer_name.c_str(), physics_ms, draw_ms, 1e3 / (physics_ms + draw_ms));
+  if (recording && recording->finished) {
+    if (hash != recording->hash) {
+      std::printf(
+          "ressort-playground: replay of %s ends in state %016llx, the recording in %016llx\n",
+          options.replay.string().c_str(), static_cast<unsigned long long>(hash),
+          static_cast<unsigned long long>(recording->hash));
+      return exit_failure;
+    }
+    std::printf("ressort-playground: replay of %s ends in the recorded state %016llx\n",
+                options.replay.string().c_str(), static_cast<unsigned long long>(hash));
+  }
   return exit_ok;
 }
 

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "headless_app.hpp"
+#include "input_log.hpp"
 #include "options.hpp"
 #include "ressort/scene/scene_error.hpp"
 #include "simulation.hpp"
@@ -24,6 +25,9 @@ int main(int argc, char** argv) {
   try {
     Simulation sim(options.file, options.sets);
     return options.headless ? run_headless(options, sim) : run_window(options, sim);
+  } catch (const RecordingError& e) {
+    std::cerr << "ressort-playground: " << e.what() << '\n';
+    return exit_bad_input;
   } catch (const ressort::scene::SceneError& e) {
     std::cerr << "ressort-playground: " << e.what() << '\n';
     return exit_bad_input;

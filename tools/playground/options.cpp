@@ -29,6 +29,9 @@ std::string usage() {
          "  --screenshot FILE    headless: write the last frame as PNG\n"
          "  --sidecar FILE       headless: write the view-projection and drawn vertices\n"
          "  --panel              headless: draw the ImGui panel too\n"
+         "  --record FILE        write every input (mouse, panel, frames) to FILE\n"
+         "  --replay FILE        headless: play FILE's inputs; exit 1 unless the final state\n"
+         "                       hash equals the recorded one\n"
          "  -h, --help           this text\n"
          "Exit codes: 0 ok, 1 failure, 2 bad input, 77 no GL context could be made.\n";
 }
@@ -54,6 +57,10 @@ Options parse_options(int argc, char** argv, const std::filesystem::path& defaul
       options.screenshot = value();
     } else if (arg == "--sidecar") {
       options.sidecar = value();
+    } else if (arg == "--record") {
+      options.record = value();
+    } else if (arg == "--replay") {
+      options.replay = value();
     } else if (arg == "--set") {
       options.sets.emplace_back(value());
     } else if (arg == "--size") {
@@ -73,8 +80,12 @@ Options parse_options(int argc, char** argv, const std::filesystem::path& defaul
     }
   }
   if (!have_file) options.file = default_file;
-  if (!options.headless && (!options.screenshot.empty() || !options.sidecar.empty())) {
-    throw UsageError("--screenshot and --sidecar need --headless");
+  if (!options.headless &&
+      (!options.screenshot.empty() || !options.sidecar.empty() || !options.replay.empty())) {
+    throw UsageError("--screenshot, --sidecar and --replay need --headless");
+  }
+  if (!options.replay.empty() && options.frames) {
+    throw UsageError("--replay plays the recording's frames: no --frames with it");
   }
   return options;
 }

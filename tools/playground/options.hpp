@@ -33,6 +33,8 @@ struct Options {
   std::filesystem::path screenshot;  ///< headless: PNG of the last frame (empty: none)
   std::filesystem::path sidecar;     ///< headless: view-projection and drawn vertices (text)
   bool panel = false;                ///< headless: draw the ImGui panel into the screenshot
+  std::filesystem::path record;      ///< write every input to this file (input_log.hpp)
+  std::filesystem::path replay;      ///< headless: play this recording's inputs, check its end hash
   int width = 960;                   ///< framebuffer width, px
   int height = 640;                  ///< framebuffer height, px
   double frame_dt = 1.0 / 60.0;      ///< headless: simulated time per frame, s

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "input_log.hpp"
 #include "ressort/scene/scene_loader.hpp"
 #include "ressort/stability.hpp"
 
@@ -124,6 +125,7 @@ void Simulation::set_params(const Params& next) {
   if (next == params_) return;
   const Params old = params_;
   params_ = next;
+  if (recorder_) recorder_->line(params_line(next));
   if (next.integrator != old.integrator) world_.set_integrator(next.integrator);
   if (next.dt != old.dt) world_.set_dt(next.dt);
   if (next.max_substeps != old.max_substeps) world_.set_max_substeps(next.max_substeps);
@@ -167,6 +169,7 @@ void Simulation::apply_all() {
 }
 
 void Simulation::reset() {
+  if (recorder_) recorder_->line("reset");
   world_ = make_game_world(scene_, settings_of(scene_, params_));
   apply_all();
   frames_ = 0;
@@ -177,6 +180,8 @@ void Simulation::reset() {
 
 void Simulation::frame(double frame_dt) {
   if (paused) return;
+  if (recorder_) recorder_->line("frame " + hex(frame_dt));
+  ++played_;
   const FrameReport& report = world_.step(frame_dt);
   if (frame_dt > 0.0) {
     constexpr double weight = 1.0 / 60.0;  // exponential average over about a second of frames
@@ -186,6 +191,8 @@ void Simulation::frame(double frame_dt) {
 }
 
 void Simulation::single_step() {
+  if (recorder_) recorder_->line("step");
+  ++played_;
   world_.step();
   record_after_step();
 }
@@ -201,6 +208,28 @@ void Simulation::record_after_step() {
   for (BodyId body : world_.bodies()) energy += world_.energy(body).total();
   energy_.push_back(static_cast<float>(energy));
   if (energy_.size() > energy_samples) energy_.erase(energy_.begin());
+}
+
+std::optional<SurfaceHit> Simulation::grab(const Ray& ray, double stiffness, double damping) {
+  if (recorder_) {
+    std::string line = "grab";
+    for (const Eigen::Vector3d* v : {&ray.origin, &ray.direction}) {
+      for (int k = 0; k < 3; ++k) line += ' ' + hex((*v)[k]);
+    }
+    recorder_->line(line + ' ' + hex(stiffness) + ' ' + hex(damping));
+  }
+  return world_.grab(ray, stiffness, damping);
+}
+
+void Simulation::move_grab(const Eigen::Vector3d& target) {
+  if (recorder_)
+    recorder_->line("move " + hex(target.x()) + ' ' + hex(target.y()) + ' ' + hex(target.z()));
+  world_.move_grab(target);
+}
+
+void Simulation::release() {
+  if (recorder_) recorder_->line("release");
+  world_.release();
 }
 
 std::string Simulation::refusal() const {

@@ -18,6 +18,8 @@
 
 namespace ressort::playground {
 
+class InputRecorder;
+
 /// What the panel can change. Every field is applied to the live world through the World API's
 /// runtime setters (engine/README.md §12); none of them needs a rebuild. Reset rebuilds the world
 /// from the scene and applies these again.
@@ -66,6 +68,16 @@ class Simulation {
   /// Exactly one internal step h (the panel's "step" while paused).
   void single_step();
 
+  /// The mouse grab (World::grab, move_grab, release), through here so a recording has them.
+  std::optional<SurfaceHit> grab(const Ray& ray, double stiffness, double damping);
+  void move_grab(const Eigen::Vector3d& target);
+  void release();
+
+  /// Every input from now on is also written to `recorder` (null: none); not owned.
+  void record_to(InputRecorder* recorder) { recorder_ = recorder; }
+  /// Frames and single steps played since the start (resets included).
+  std::int64_t played() const { return played_; }
+
   bool paused = false;
 
   std::int64_t frames() const { return frames_; }
@@ -96,6 +108,8 @@ class Simulation {
   std::deque<EventLine> events_;
   std::string warning_;
   double dropped_fraction_ = 0.0;
+  InputRecorder* recorder_ = nullptr;
+  std::int64_t played_ = 0;
 };
 
 }  // namespace ressort::playground

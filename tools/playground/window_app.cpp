@@ -12,10 +12,12 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 #include "camera.hpp"
 #include "frame_stats.hpp"
+#include "input_log.hpp"
 #include "panel.hpp"
 #include "renderer.hpp"
 #include "view.hpp"
@@ -51,7 +53,7 @@ class Mouse {
         const double mass = model.mass.sum();
         const double k = 20.0 * mass;
         const double corner_mass = 3.0 * mass / std::max(model.size(), 1);
-        world.grab(ray, k, 0.6 * std::sqrt(k * corner_mass));
+        sim.grab(ray, k, 0.6 * std::sqrt(k * corner_mass));
         grab_normal_ = (camera.target - camera.eye()).normalized();
         grab_target_ = hit->point;
         mode_ = Mode::grab;
@@ -59,7 +61,7 @@ class Mouse {
         mode_ = Mode::orbit;
       }
     } else if (!left && mode_ != Mode::none) {
-      if (mode_ == Mode::grab) world.release();
+      if (mode_ == Mode::grab) sim.release();
       mode_ = Mode::none;
       grab_target_.reset();
     }
@@ -72,7 +74,7 @@ class Mouse {
         const double s = grab_normal_.dot(*grab_target_ - ray.origin) / denominator;
         if (s > 0.0) grab_target_ = ray.origin + s * ray.direction;
       }
-      world.move_grab(*grab_target_);
+      sim.move_grab(*grab_target_);
     } else if (mode_ == Mode::orbit) {
       camera.orbit(dx, dy);
     }
@@ -125,6 +127,11 @@ int run_window(const Options& options, Simulation& sim) {
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   int exit_code = exit_ok;
+  std::unique_ptr<InputRecorder> recorder;
+  if (!options.record.empty()) {
+    recorder = std::make_unique<InputRecorder>(options.record);
+    sim.record_to(recorder.get());
+  }
   {
     Renderer renderer;
     const std::string renderer_name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
@@ -189,6 +196,10 @@ int run_window(const Options& options, Simulation& sim) {
       stats.add(t1 - t0, now_s() - t1);
       glfwSwapBuffers(window);
     }
+  }
+  if (recorder) {
+    sim.record_to(nullptr);
+    recorder->finish(sim.played(), state_hash(sim.world()));
   }
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
