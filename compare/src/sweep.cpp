@@ -55,6 +55,19 @@ std::mutex& bullet_mutex() {
   return m;
 }
 
+/// The rk4 reference's first refinement: dt_max / 2, or finer where rk4 is unstable at the
+/// initial ω_max (0.9 of its limit), at most `finest`.
+std::int64_t first_refinement(const scene::Scene& scene, double h, std::int64_t finest) {
+  std::int64_t refine = 2;
+  WorldSettings probe = scene.settings;
+  probe.integrator = Integrator::rk4;
+  const World w = scene::make_world(scene, probe);
+  const std::optional<double> stable =
+      stable_step(Integrator::rk4, scene::scene_omega_max(scene, w));
+  while (stable && refine < finest && h / static_cast<double>(refine) > 0.9 * *stable) refine *= 2;
+  return refine;
+}
+
 /// The rk4 reference, refined deterministically (its step depends on the scene and the options
 /// only, never on the runs or on the shard, so every shard measures against the same one).
 SweepReference rk4_sweep_reference(const scene::Scene& scene, const SweepOptions& options,
@@ -65,16 +78,7 @@ SweepReference rk4_sweep_reference(const scene::Scene& scene, const SweepOptions
   const double h = options.dt_max;
   const std::int64_t finest = power_of_two(options.halvings + 6);  // dt_max / 2^halvings / 64
   // Start at dt_max / 2, or finer where rk4 is unstable at the initial ω_max (0.9 of its limit).
-  std::int64_t refine = 2;
-  {
-    WorldSettings probe = scene.settings;
-    probe.integrator = Integrator::rk4;
-    const World w = scene::make_world(scene, probe);
-    const std::optional<double> stable =
-        stable_step(Integrator::rk4, scene::scene_omega_max(scene, w));
-    while (stable && refine < finest && h / static_cast<double>(refine) > 0.9 * *stable)
-      refine *= 2;
-  }
+  std::int64_t refine = first_refinement(scene, h, finest);
   Trajectory coarse = rk4_trajectory(scene, scene.settings, h, refine, frames);
   double previous_change = INFINITY;
   for (;;) {
@@ -121,6 +125,205 @@ SweepReference rk4_sweep_reference(const scene::Scene& scene, const SweepOptions
     coarse = std::move(fine);
     refine *= 2;
   }
+}
+
+/// The particles touching a collider or another body in the last step (non-zero contact force),
+/// in the scene's bodies' order.
+void touching_particles(const World& world, std::vector<char>& out) {
+  out.clear();
+  for (const BodyId body : world.bodies()) {
+    const Eigen::Matrix3Xd& f = world.contact_forces(body);
+    for (Eigen::Index i = 0; i < f.cols(); ++i) out.push_back(f.col(i).squaredNorm() > 0.0 ? 1 : 0);
+  }
+}
+
+/// Contact events located in an rk4 run: a step after which the set of touching particles is
+/// not the set before it is taken again as two half steps, each checked the same way, down to
+/// `depth` halvings. Steps `world` by dt; false if the guard refused a step.
+class EventLocator {
+ public:
+  EventLocator(const scene::Scene& scene, World& world, int depth)
+      : scene_(scene), world_(world), depth_(depth) {
+    touching_particles(world_, before_);  // none before the first step
+  }
+
+  bool advance(double dt) { return advance(dt, depth_); }
+
+ private:
+  bool advance(double dt, int depth) {
+    const State start = scene::scene_state(scene_, world_);
+    if (world_.settings().dt != dt) world_.set_dt(dt);
+    if (!world_.step().ok()) return false;
+    touching_particles(world_, after_);
+    if (depth == 0 || after_ == before_) {
+      before_.swap(after_);
+      return true;
+    }
+    scene::set_scene_state(scene_, world_, start);
+    return advance(0.5 * dt, depth - 1) && advance(0.5 * dt, depth - 1);
+  }
+
+  const scene::Scene& scene_;
+  World& world_;
+  int depth_;
+  std::vector<char> before_, after_;  // touching particles before and after the step
+};
+
+/// How finely contact events are located in the reference of a scene with contacts: to the
+/// member's step / 2^10.
+constexpr int kEventDepth = 10;
+
+/// rk4 at h / refine, its contact events located (EventLocator, to h / refine / 2^kEventDepth),
+/// sampled at `frames` × h in the scene's numbering.
+Trajectory located_rk4_trajectory(const scene::Scene& scene, double h, std::int64_t refine,
+                                  const std::vector<std::int64_t>& frames) {
+  WorldSettings settings = scene.settings;
+  settings.integrator = Integrator::rk4;
+  settings.dt = h / static_cast<double>(refine);
+  World world = scene::make_world(scene, settings);
+  EventLocator locator(scene, world, kEventDepth);
+  Trajectory tr;
+  std::int64_t done = 0;
+  for (const std::int64_t frame : frames) {
+    for (; done < frame * refine; ++done) {
+      if (!locator.advance(settings.dt)) {
+        tr.failure = world.status().message();
+        return tr;
+      }
+    }
+    tr.t.push_back(static_cast<double>(frame) * h);
+    tr.x.push_back(scene::scene_state(scene, world).x);
+    tr.energy.push_back(scene::scene_energy(scene, world).total());
+  }
+  return tr;
+}
+
+/// Max over frames of the RMS distance (÷ D) between two trajectories of the same schedule.
+double max_distance(const ErrorNorm& norm, const Trajectory& a, const Trajectory& b) {
+  double d = 0.0;
+  for (std::size_t f = 0; f < a.x.size() && f < b.x.size(); ++f)
+    d = std::max(d, rms_distance(norm, a.x[f], b.x[f]));
+  return d;
+}
+
+/// Σ over frames of the squared RMS distance: the whole trajectory's change, whose ratio between
+/// two halvings gives the order (less noisy than the largest frame's, which may move).
+double squared_distance(const ErrorNorm& norm, const Trajectory& a, const Trajectory& b) {
+  double s = 0.0;
+  for (std::size_t f = 0; f < a.x.size() && f < b.x.size(); ++f)
+    s += std::pow(rms_distance(norm, a.x[f], b.x[f]), 2);
+  return s;
+}
+
+/// Richardson's extrapolation of a sequence whose error is e(h) = C h^p, from its members at
+/// 2h (`coarse`) and h (`fine`), frame by frame: fine + (fine − coarse) / (2^p − 1). Energies are
+/// extrapolated the same way.
+Trajectory extrapolate(const Trajectory& coarse, const Trajectory& fine, double order) {
+  const double w = 1.0 / (std::exp2(order) - 1.0);
+  Trajectory e = fine;
+  for (std::size_t f = 0; f < e.x.size(); ++f) {
+    e.x[f] += w * (fine.x[f] - coarse.x[f]);
+    e.energy[f] += w * (fine.energy[f] - coarse.energy[f]);
+  }
+  return e;
+}
+
+/// The reference of a scene with contacts (colliders, or bodies that collide), where the contact
+/// projection makes rk4 first order (engine/README.md §8.3) and where each contact event adds an
+/// error of the order of h that jumps with where the event falls in its step (so halving alone
+/// gains about one bit per halving, erratically, and no extrapolation can remove it):
+/// - the rk4 sequence of rk4_sweep_reference(), R_j at h_j = dt_max / refine / 2^j, with its
+///   contact events located (located_rk4_trajectory()): what is left is a first-order error
+///   C h_j that is smooth in h, plus the events' at h_j / 2^10;
+/// - from three members, the order p = ½ log2(S(R_{j−2}, R_{j−1}) / S(R_{j−1}, R_j)) (S: the
+///   squared RMS distance summed over frames), Richardson's extrapolations E_{j−1} =
+///   extrapolate(R_{j−2}, R_{j−1}, p) and E_j = extrapolate(R_{j−1}, R_j, p), and their
+///   distance max_f |E_j − E_{j−1}| (RMS / D) as E_j's bound: with E converging at order q ≥ 1
+///   it is (2^q − 1) ≥ 1 times E_j's own error. E_j is kept when that is below R_j's halving
+///   change (R_j's bound) and p is within [0.5, 5];
+/// - refined until the bound is within the tolerance or dt_max / 2^halvings / 64 is reached
+///   (the finest step of rk4_sweep_reference(), without its stop when the change no longer
+///   shrinks by a quarter: the bound shrinks unevenly near the events' floor); the candidate
+///   with the smallest bound is kept.
+SweepReference contact_sweep_reference(const scene::Scene& scene, const SweepOptions& options,
+                                       const std::vector<std::int64_t>& frames,
+                                       const ErrorNorm& norm, Trajectory& out) {
+  const double h = options.dt_max;
+  const std::int64_t finest = power_of_two(options.halvings + 6);  // dt_max / 2^halvings / 64
+  std::int64_t refine = first_refinement(scene, h, finest);
+  std::vector<Trajectory> r;  // the last three members of the sequence, the finest last
+  r.push_back(located_rk4_trajectory(scene, h, refine, frames));
+  struct Candidate {
+    Trajectory trajectory;
+    double bound = INFINITY;  // RMS / D, max over frames
+    double change = 0.0;      // the halving change of its finest rk4 member
+    double order = 0.0;       // p, 0 if not extrapolated
+    std::int64_t refine = 0;  // its finest member's step is dt_max / refine
+  };
+  Candidate best;
+  bool converged = false;
+  SweepReference ref;
+  ref.kind = ReferenceKind::rk4;
+  for (;;) {
+    refine *= 2;
+    r.push_back(located_rk4_trajectory(scene, h, refine, frames));
+    if (r.size() > 3) r.erase(r.begin());
+    const Trajectory &coarse = r[r.size() - 2], &fine = r.back();
+    if (!coarse.failure.empty() || !fine.failure.empty()) {
+      ref.kind = ReferenceKind::none;
+      ref.dt = h / static_cast<double>(refine);
+      ref.description = detail::format(
+          "no reference: ressort rk4 failed down to h = %.6g s (%s); errors are not measured",
+          ref.dt, (fine.failure.empty() ? coarse.failure : fine.failure).c_str());
+      return ref;
+    }
+    Candidate c;
+    c.refine = refine;
+    c.change = c.bound = max_distance(norm, coarse, fine);
+    if (c.change > options.reference_tolerance && r.size() == 3) {
+      const double p =
+          0.5 * std::log2(squared_distance(norm, r[0], r[1]) / squared_distance(norm, r[1], r[2]));
+      if (p >= 0.5 && p <= 5.0) {
+        Trajectory e = extrapolate(r[1], r[2], p);
+        const double bound = max_distance(norm, extrapolate(r[0], r[1], p), e);
+        if (bound < c.change) {
+          c.trajectory = std::move(e);
+          c.bound = bound;
+          c.order = p;
+        }
+      }
+    }
+    if (c.order == 0.0) c.trajectory = fine;
+    converged = c.bound <= options.reference_tolerance;
+    if (c.bound < best.bound) best = std::move(c);
+    if (converged || refine >= finest) break;
+  }
+  ref.dt = h / static_cast<double>(best.refine);
+  ref.error_bound = best.bound;
+  const std::string how =
+      best.order > 0.0
+          ? detail::format(
+                "Richardson's extrapolation of ressort rk4 at h = %.6g s and twice that (dt_max "
+                "/ %lld, contact events located to h / %lld), order p = %.3f measured from "
+                "h to 4h; its distance to the extrapolation from 2h and 4h is %.3g (RMS / D, max "
+                "over frames; halving rk4 alone moves it by %.3g)",
+                ref.dt, static_cast<long long>(best.refine),
+                static_cast<long long>(power_of_two(kEventDepth)), best.order, best.bound,
+                best.change)
+          : detail::format(
+                "ressort rk4 at h = %.6g s (dt_max / %lld, contact events located to h / %lld); "
+                "halving its step moves it by %.3g (RMS / D, max over frames)",
+                ref.dt, static_cast<long long>(best.refine),
+                static_cast<long long>(power_of_two(kEventDepth)), best.bound);
+  ref.description = detail::format(
+      "%s, an upper bound on its own error: errors below 10x that are not measured%s", how.c_str(),
+      converged ? detail::format(", within the tolerance %.3g", options.reference_tolerance).c_str()
+                : detail::format(", NOT within the tolerance %.3g at the finest step allowed "
+                                 "(dt_max / 2^halvings / 64)",
+                                 options.reference_tolerance)
+                      .c_str());
+  out = std::move(best.trajectory);
+  return ref;
 }
 
 /// A finished run, before it is scored against the reference.
@@ -326,7 +529,10 @@ Sweep run_sweep(const scene::Scene& scene, const SweepOptions& options) {
       sweep.reference.description = exact->description;
       ref = sample_analytic(*exact, scene.model, frames, options.dt_max);
     } else {
-      sweep.reference = rk4_sweep_reference(scene, options, frames, norm, ref);
+      sweep.reference = options.contact_reference == ContactReference::extrapolated &&
+                                (!scene.model.colliders.empty() || scene::bodies_collide(scene))
+                            ? contact_sweep_reference(scene, options, frames, norm, ref)
+                            : rk4_sweep_reference(scene, options, frames, norm, ref);
     }
   };
 

@@ -21,10 +21,11 @@ add_dependencies(compare_tests ressort)
 gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # A cloth folding onto itself, checked by the exact intersection count every 10 ms, and the
-# colliding scenes through `ressort compare` in both engines: minutes in release, many more under
-# the sanitizers, so labelled `long` (the asan test preset leaves those out; the collision code
-# runs there through body_contact_test.cpp).
-add_executable(compare_long_tests cloth_fold_test.cpp colliding_scenes_test.cpp)
+# colliding scenes through `ressort compare` in both engines, the sweep's reference of a contact
+# scene: minutes in release, many more under the sanitizers, so labelled `long` (the asan test
+# preset leaves those out; the collision code runs there through body_contact_test.cpp).
+add_executable(compare_long_tests cloth_fold_test.cpp colliding_scenes_test.cpp
+                                  sweep_reference_test.cpp)
 target_include_directories(compare_long_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
                                                       ${PROJECT_SOURCE_DIR}/tests/engine)
 target_link_libraries(compare_long_tests PRIVATE ressort::compare GTest::gtest_main ressort_warnings)

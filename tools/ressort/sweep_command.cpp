@@ -84,6 +84,7 @@ std::string command_line(const SweepCommandOptions& o, double dt_max, const std:
                    o.repeats, threads);
   if (!o.shard.empty()) c += " --shard " + o.shard;
   c += fmt::format(" --reference-tolerance {:g}", o.reference_tolerance);
+  if (o.contact_reference != "extrapolated") c += " --contact-reference " + o.contact_reference;
   for (const std::string& s : o.sets) c += " --set " + q(s);
   return c;
 }
@@ -189,6 +190,12 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions& options) {
       ->type_name("TOL")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--contact-reference", options.contact_reference,
+                  "Reference of a scene with contacts: extrapolated (Richardson's extrapolation "
+                  "of the rk4 sequence) or rk4 (the sequence alone)")
+      ->type_name("KIND")
+      ->check(CLI::IsMember({"extrapolated", "rk4"}))
+      ->capture_default_str();
   cmd->add_option("--set", options.sets, "Override a scene value, as for ressort run")
       ->type_name("POINTER=VALUE")
       ->allow_extra_args(false);
@@ -260,6 +267,9 @@ int sweep_command(const SweepCommandOptions& options) {
                          ? options.threads
                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   settings.reference_tolerance = options.reference_tolerance;
+  settings.contact_reference = options.contact_reference == "rk4"
+                                   ? compare::ContactReference::rk4
+                                   : compare::ContactReference::extrapolated;
   std::string why;
   std::string out_name = options.out;
   if (out_name.empty())

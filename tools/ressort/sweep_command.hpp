@@ -30,10 +30,12 @@ struct SweepCommandOptions {
   int threads = 0;                     ///< --threads: parallel runs (0: one per hardware thread)
   std::string shard;                   ///< --shard I/N: run the I-th of N slices
   double reference_tolerance = 1e-10;  ///< --reference-tolerance (RMS / D)
-  std::vector<std::string> sets;       ///< --set POINTER=VALUE scene overrides
-  std::vector<std::string> merge;      ///< --merge DIR...: shard directories to join
-  std::string out;                     ///< --out: output directory, default out/<stem>_sweep
-  SubmitOptions submit;                ///< --submit, --shards, --slurm-option
+  /// --contact-reference: extrapolated or rk4 (the reference of a scene with contacts)
+  std::string contact_reference = "extrapolated";
+  std::vector<std::string> sets;   ///< --set POINTER=VALUE scene overrides
+  std::vector<std::string> merge;  ///< --merge DIR...: shard directories to join
+  std::string out;                 ///< --out: output directory, default out/<stem>_sweep
+  SubmitOptions submit;            ///< --submit, --shards, --slurm-option
 };
 
 /// Adds the `sweep` subcommand to `app`, filling `options` when it is parsed.

@@ -18,6 +18,15 @@
 
 namespace ressort::compare {
 
+/// The reference of a scene with contacts (colliders, or bodies that collide), where the contact
+/// projection makes rk4 first order (compare/README.md §11).
+enum class ContactReference {
+  /// Richardson's extrapolation of the rk4 sequence, with the order measured from three of its
+  /// members; its bound is the change between the last two extrapolations.
+  extrapolated,
+  rk4,  ///< the rk4 sequence alone, as for a scene without contacts (the reference before)
+};
+
 /// What to sweep.
 struct SweepOptions {
   std::vector<RunSpec> runs;  ///< ressort integrators and Bullet modes, in output order
@@ -31,6 +40,8 @@ struct SweepOptions {
   /// The rk4 reference (scenes without a closed form) is refined until halving its step moves
   /// it by at most this (RMS / D), down to dt_max / 2^halvings / 64 (compare/README.md §11).
   double reference_tolerance = 1e-10;
+  /// How the reference of a scene with contacts is made (scenes without contacts: rk4).
+  ContactReference contact_reference = ContactReference::extrapolated;
   BulletOptions bullet;  ///< Bullet's settings
   /// Called after each finished run with (work done, total work) in arbitrary units,
   /// from whichever thread finished it (calls are serialized).
