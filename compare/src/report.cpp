@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "ressort/compare/gnuplot.hpp"
+#include "ressort/compare/intersections.hpp"
 #include "ressort/compare/machine.hpp"
 #include "ressort/compare/output_file.hpp"
 #include "text.hpp"
@@ -117,11 +118,9 @@ std::string contacts_section(const Comparison& c) {
   for (std::size_t b = 0; b < c.colliding_bodies.size(); ++b) md << "|---";
   md << "|---|---|\n";
   for (const RunResult& r : c.runs) {
-    const auto& n = r.intersections;
-    md << "| " << r.spec.id() << " | "
-       << std::count_if(n.begin(), n.end(), [](std::int64_t k) { return k > 0; }) << " of "
-       << n.size() << " | " << (n.empty() ? 0 : *std::max_element(n.begin(), n.end())) << " | "
-       << (n.empty() ? 0 : n.back());
+    const IntersectionSummary n = summarize(r.intersections);
+    md << "| " << r.spec.id() << " | " << n.frames_with << " of " << n.frames << " | " << n.most
+       << " | " << n.last;
     for (std::size_t b = 0; b < c.colliding_bodies.size(); ++b)
       md << " | "
          << (b < r.final_heights.size() ? detail::format("%.4g", r.final_heights[b]) : "—");

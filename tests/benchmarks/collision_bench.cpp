@@ -17,28 +17,31 @@ using namespace ressort;
 using Eigen::Vector3d;
 
 // The cloth of world_fixtures.hpp (structural, shear and bending springs), k = 100 N/m,
-// c = 0.05 N·s/m, 0.1 kg, folded along x = 0: the half at x > 0 is mirrored over the half at
-// x < 0, 2.05 thicknesses above it (thickness: a quarter of the spacing; a tighter crease would
-// make its edges shorter than twice the thickness, which add_body refuses), on the floor y = 0.
-// Its springs are at rest in the landed shape, the layers one thickness apart, so that the
-// crease does not throw the upper layer back up; stepped 1.3 times the fall time of the gap
-// before timing, so that the upper layer rests on the lower one, every vertex in proximity. One
+// c = 0.05 N·s/m, 0.1 kg, folded: the half at x > 0 is mirrored about x = spacing / 4 over the
+// half at x < 0, one thickness above it (thickness: a quarter of the spacing), which lies on the
+// floor y = 0;
+// the quarter spacing keeps the crease's edges longer than twice the thickness, which add_body
+// requires, and puts the upper vertices above the lower triangles' insides. Its
+// springs are at rest in that shape, so the upper layer starts at rest on the lower one, every
+// vertex at the contact distance, and gravity presses it on: stepped kSettle steps before timing,
+// so that the warm start holds every contact's impulses (resting contact, the common case in a
+// game; "touching" reports the share of the upper layer's particles with a contact force). One
 // step for every n, h = 2e-5 s: below the damped stable step of the 128² cloth, 2.35e-5 s (its
 // particles of 6 mg make c/m = 8,200 /s; engine/README.md §6.1).
+constexpr int kSettle = 200;
+
 World folded_cloth(int n, bool collide) {
   BodyDef cloth = test::cloth_def(n, 1.0, 0.0, 100.0, 0.05);
   const double spacing = 1.0 / (n - 1), thickness = 0.25 * spacing;
   for (int i = 0; i < cloth.size(); ++i) {
     Vector3d& p = *reinterpret_cast<Vector3d*>(cloth.positions.col(i).data());
     if (p.x() > 0.0)
-      p = Vector3d(-p.x(), 2.55 * thickness, p.z());
+      p = Vector3d(0.5 * spacing - p.x(), thickness, p.z());
     else
-      p.y() = 0.5 * thickness;
+      p.y() = 0.0;
   }
-  Eigen::Matrix3Xd landed = cloth.positions;
-  for (int i = 0; i < cloth.size(); ++i)
-    if (landed(1, i) > thickness) landed(1, i) = 1.5 * thickness;
-  for (Spring& sp : cloth.springs) sp.rest_length = (landed.col(sp.j) - landed.col(sp.i)).norm();
+  for (Spring& sp : cloth.springs)
+    sp.rest_length = (cloth.positions.col(sp.j) - cloth.positions.col(sp.i)).norm();
   cloth.collision.self = collide;
   cloth.collision.thickness = thickness;
   cloth.collision.surface = {0.3, 0.2, 0.0};
@@ -48,9 +51,22 @@ World folded_cloth(int n, bool collide) {
   World world(s, Vector3d(0, -9.81, 0));
   world.add_collider(Collider{Plane{}, Surface{0.5, 0.4, 0.0}, Vector3d::Zero()});
   world.add_body(cloth);
-  const double fall = std::sqrt(2.0 * 1.05 * thickness / 9.81);  // s
-  for (int k = 0; k < static_cast<int>(1.3 * fall / s.dt); ++k) world.step();
+  for (int k = 0; k < kSettle; ++k) world.step();
   return world;
+}
+
+// The share of the upper layer's particles (x < 0, above the lower layer) with a contact force.
+double touching(const World& world, double thickness) {
+  const BodyId body = world.bodies().front();
+  const Eigen::Matrix3Xd& x = world.state(body).x;
+  const Eigen::Matrix3Xd& f = world.contact_forces(body);
+  int upper = 0, touch = 0;
+  for (Eigen::Index i = 0; i < x.cols(); ++i) {
+    if (x(1, i) < 0.5 * thickness) continue;  // the lower layer, on the floor
+    ++upper;
+    if (f.col(i).squaredNorm() > 0.0) ++touch;
+  }
+  return upper > 0 ? static_cast<double>(touch) / upper : 0.0;
 }
 
 void BM_Folded(benchmark::State& st, bool collide) {
@@ -72,6 +88,9 @@ void BM_Folded(benchmark::State& st, bool collide) {
     const double steps = static_cast<double>(st.iterations());
     st.counters["proximity_per_step"] = static_cast<double>(c.proximity - before.proximity) / steps;
     st.counters["ccd_per_step"] = static_cast<double>(c.ccd - before.ccd) / steps;
+    st.counters["sweeps_per_step"] =
+        static_cast<double>(c.contact_sweeps - before.contact_sweeps) / steps;
+    st.counters["touching"] = touching(world, 0.25 / (n - 1));
   }
 }
 

@@ -20,15 +20,26 @@ using namespace ressort_compare_test;
 // body per body, their contacts on): both engines' intersecting triangle pairs are counted at
 // every frame, by the same exact test, into contacts.csv and the report. Each is cut to where its
 // bodies first meet (the upper cube lands at ~0.08 s, the jelly reaches the cloth at ~0.02 s, the
-// cloth the rod at ~0.2 s); ressort's runs must have none at any frame.
+// cloth the rod at ~0.2 s); ressort's runs must have none at any frame. cloth_fold runs implicit
+// Euler only: its h = 1 ms is 22× semi-implicit Euler's stable step, and that run stops at its
+// first steps (the cloth's folding with semi-implicit Euler at a stable step is
+// cloth_fold_test.cpp's).
 TEST_F(CompareCommand, TheCollidingScenesCountIntersectionsInBothEngines) {
-  const std::vector<std::pair<std::string, double>> scenes = {
-      {"jelly_stack.json", 0.25}, {"jelly_through_cloth.json", 0.05}, {"cloth_fold.json", 0.25}};
-  for (const auto& [s, duration] : scenes) {
+  struct Case {
+    std::string scene;
+    double duration;  // s
+    std::vector<std::string> integrators;
+  };
+  const std::vector<std::string> both = {"semi-implicit-euler", "implicit-euler"};
+  const std::vector<Case> cases = {{"jelly_stack.json", 0.25, both},
+                                   {"jelly_through_cloth.json", 0.05, both},
+                                   {"cloth_fold.json", 0.25, {"implicit-euler"}}};
+  for (const auto& [s, duration, integrators] : cases) {
     const fs::path out = dir_ / fs::path(s).stem();
-    const Result r = run(scene(s) +
-                         " --integrators semi-implicit-euler,implicit-euler "
-                         "--bullet deformable-implicit,deformable-explicit --repeats 1 --set "
+    std::string list;
+    for (const std::string& i : integrators) list += (list.empty() ? "" : ",") + i;
+    const Result r = run(scene(s) + " --integrators " + list +
+                         " --bullet deformable-implicit,deformable-explicit --repeats 1 --set "
                          "/duration=" +
                          std::to_string(duration) + " --out " + quote(out.string()));
     ASSERT_EQ(r.exit_code, 0) << s << ": " << r.err;
@@ -44,9 +55,9 @@ TEST_F(CompareCommand, TheCollidingScenesCountIntersectionsInBothEngines) {
         EXPECT_EQ(row.substr(row.rfind(',') + 1), "0") << s << ": " << row;
       }
     }
-    for (const char* run : {"ressort:semi-implicit-euler", "ressort:implicit-euler",
-                            "bullet:deformable-implicit", "bullet:deformable-explicit"})
-      EXPECT_GT(frames[run], 1) << s << ": " << run;
+    std::vector<std::string> runs = {"bullet:deformable-implicit", "bullet:deformable-explicit"};
+    for (const std::string& i : integrators) runs.push_back("ressort:" + i);
+    for (const std::string& run : runs) EXPECT_GT(frames[run], 1) << s << ": " << run;
     EXPECT_NE(slurp(out / "report.md").find("## Bodies in contact"), std::string::npos) << s;
   }
 }

@@ -11,6 +11,7 @@
 #include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "ressort/compare/comparison.hpp"
+#include "ressort/compare/intersections.hpp"
 #include "ressort/compare/report.hpp"
 #include "ressort/scene/scene_loader.hpp"
 #include "ressort/scene/scene_world.hpp"
@@ -133,10 +134,9 @@ int compare_command(const CompareOptions& options) {
   }
   for (const compare::RunResult& r : result.runs) {
     if (result.colliding_bodies.empty()) break;
-    const auto& n = r.intersections;
+    const compare::IntersectionSummary n = compare::summarize(r.intersections);
     fmt::print("contacts    {}: intersecting triangle pairs in {} of {} frames (at most {})\n",
-               r.spec.id(), std::count_if(n.begin(), n.end(), [](auto k) { return k > 0; }),
-               n.size(), n.empty() ? 0 : *std::max_element(n.begin(), n.end()));
+               r.spec.id(), n.frames_with, n.frames, n.most);
   }
   fmt::print("reference   {}\n", result.reference.description);
   for (const std::string& w : files.warnings) fmt::print("warning     {}\n", w);

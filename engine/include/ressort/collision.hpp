@@ -30,6 +30,7 @@ struct CollisionSettings {
 /// (World::collision_stats; engine/README.md, "Collisions between bodies").
 struct CollisionStats {
   std::int64_t proximity = 0;       ///< proximity impulses (resting and sliding contact)
+  std::int64_t contact_sweeps = 0;  ///< Gauss–Seidel sweeps over the proximity contacts
   std::int64_t ccd = 0;             ///< continuous-detection impulses (pairs met in a step)
   std::int64_t ccd_passes = 0;      ///< passes of continuous detection
   std::int64_t zone_rounds = 0;     ///< impact-zone rounds (the fail-safe)
@@ -37,6 +38,7 @@ struct CollisionStats {
   /// Adds another count (one step's) to this one.
   CollisionStats& operator+=(const CollisionStats& o) {
     proximity += o.proximity;
+    contact_sweeps += o.contact_sweeps;
     ccd += o.ccd;
     ccd_passes += o.ccd_passes;
     zone_rounds += o.zone_rounds;

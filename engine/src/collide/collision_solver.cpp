@@ -44,8 +44,9 @@ CollisionReport CollisionSolver::solve(std::span<const CollisionBody> bodies, do
   for (PairCache& c : ee_cache_) c.start = kUnknown;
   boxes(h);
   contacts_.clear();
+  entries_.clear();
   sweep(Pass::proximity, h);
-  solve_contacts(again);
+  report.contact_sweeps = solve_contacts(again);
   for (const Contact& c : contacts_)
     if (c.normal_impulse > 0.0 || c.recovery_impulse > 0.0) ++report.proximity;
   int met = 0;
@@ -321,6 +322,24 @@ void CollisionSolver::apply(const Stencil& s, const Eigen::Vector3d& P, Eigen::M
   }
 }
 
+Eigen::Vector3d CollisionSolver::relative(const Contact& c,
+                                          const Eigen::Matrix3Xd& velocity) const {
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  for (int k = c.first; k < c.first + c.size; ++k) {
+    const Entry& e = entries_[static_cast<std::size_t>(k)];
+    r += e.alpha * velocity.col(e.particle);
+  }
+  return r;
+}
+
+void CollisionSolver::apply(const Contact& c, const Eigen::Vector3d& P,
+                            Eigen::Matrix3Xd& into) const {
+  for (int k = c.first; k < c.first + c.size; ++k) {
+    const Entry& e = entries_[static_cast<std::size_t>(k)];
+    into.col(e.particle) += e.weight * P;
+  }
+}
+
 bool CollisionSolver::respond(const Stencil& s, const Eigen::Vector3d& n, double vn_target,
                               double vn0, const Surface& surface) {
   const Eigen::Vector3d v = relative(s, u_);
@@ -348,10 +367,13 @@ bool CollisionSolver::respond(const Stencil& s, const Eigen::Vector3d& n, double
 // brings every contact, in turn, to its targets given the others' current impulses, with its
 // accumulated impulses kept feasible: λ_n ≥ 0, λ_w ≥ 0, and |λ_t| ≤ μs λ_n while sticking, else
 // |λ_t| = μd λ_n against the slip. The recovery's share moves the positions only (it goes into
-// u_ and w_; the velocity is u_ − w_), so that a pair held inside the thickness is pushed back
-// out without being thrown apart: kept in the velocity, it would make resting contact chatter
-// at ζ (thickness − d) / h (engine/README.md §15).
-void CollisionSolver::solve_contacts(bool again) {
+// w_, and u_ = velocity_ + w_), so that a pair held inside the thickness is pushed back out
+// without being thrown apart: kept in the velocity, it would make resting contact chatter at
+// ζ (thickness − d) / h (engine/README.md §15). The velocity part is held apart during the solve
+// so that each correction reads and writes one matrix.
+int CollisionSolver::solve_contacts(bool again) {
+  if (contacts_.empty()) return 0;
+  velocity_ = u_ - w_;
   // Warm start from the pair's impulses of the last step, made feasible for this step's normal.
   for (Contact& c : contacts_) {
     const PairCache& w = *c.cache;
@@ -362,41 +384,41 @@ void CollisionSolver::solve_contacts(bool again) {
     const double limit = c.surface->static_friction * c.normal_impulse;
     if (c.friction_impulse.norm() > limit) c.friction_impulse *= limit / c.friction_impulse.norm();
     c.recovery_impulse = c.recovery > 0.0 ? w.recovery : 0.0;
-    apply(c.stencil, c.normal_impulse * n + c.friction_impulse, u_);
-    apply(c.stencil, c.recovery_impulse * n, u_);
-    apply(c.stencil, c.recovery_impulse * n, w_);
+    apply(c, c.normal_impulse * n + c.friction_impulse, velocity_);
+    apply(c, c.recovery_impulse * n, w_);
   }
-  for (int sweep = 0; sweep < kContactIterations; ++sweep) {
-    double change = 0.0;  // largest relative speed a contact's correction made, m/s
+  int sweeps = 0;
+  while (sweeps < kContactIterations) {
+    ++sweeps;
+    double change = 0.0;  // largest squared relative speed a contact's correction made, m²/s²
     for (Contact& c : contacts_) {
-      const Stencil& s = c.stencil;
       const Eigen::Vector3d& n = c.normal;
       if (c.recovery > 0.0) {
-        const double wn = relative(s, w_).dot(n);
-        const double next = std::max(0.0, c.recovery_impulse + (c.recovery - wn) / c.K);
+        const double wn = relative(c, w_).dot(n);
+        const double next = std::max(0.0, c.recovery_impulse + (c.recovery - wn) * c.inv_K);
         const double d = next - c.recovery_impulse;
         if (d != 0.0) {
           c.recovery_impulse = next;
-          apply(s, d * n, u_);
-          apply(s, d * n, w_);
-          change = std::max(change, std::abs(d) * c.K);
+          apply(c, d * n, w_);
+          change = std::max(change, d * d * c.K * c.K);
         }
       }
-      const Eigen::Vector3d v = relative(s, u_) - relative(s, w_);
+      const Eigen::Vector3d v = relative(c, velocity_);
       const double vn = v.dot(n);
-      const double normal = std::max(0.0, c.normal_impulse + (c.target - vn) / c.K);
-      Eigen::Vector3d friction = c.friction_impulse - (v - vn * n) / c.K;
+      const double normal = std::max(0.0, c.normal_impulse + (c.target - vn) * c.inv_K);
+      Eigen::Vector3d friction = c.friction_impulse - (v - vn * n) * c.inv_K;
       const double limit = c.surface->static_friction * normal;
       const double needed = friction.norm();
       if (needed > limit) friction *= c.surface->dynamic_friction * normal / needed;
       const Eigen::Vector3d d = (normal - c.normal_impulse) * n + (friction - c.friction_impulse);
       c.normal_impulse = normal;
       c.friction_impulse = friction;
-      apply(s, d, u_);
-      change = std::max(change, d.norm() * c.K);
+      apply(c, d, velocity_);
+      change = std::max(change, d.squaredNorm() * c.K * c.K);
     }
-    if (change < kContactTolerance) break;
+    if (change < kContactTolerance * kContactTolerance) break;
   }
+  u_ = velocity_ + w_;
   // Kept for the next step's warm start (a second projection adds to the first's).
   for (const Contact& c : contacts_) {
     PairCache& w = *c.cache;
@@ -405,6 +427,7 @@ void CollisionSolver::solve_contacts(bool again) {
     w.friction += c.friction_impulse;
     w.recovery += c.recovery_impulse;
   }
+  return sweeps;
 }
 
 CollisionSolver::Closest CollisionSolver::closest(const std::array<Eigen::Vector3d, 4>& y,
@@ -441,8 +464,14 @@ bool CollisionSolver::pair(Pass pass, const std::array<int, 4>& points, int body
     if (vn0 < 0.0) target = std::max(target, -surface.restitution * vn0);
     const double K = mass_weight(s);
     if (!(K > 0.0)) return false;  // every particle of the contact is pinned
-    contacts_.push_back(
-        {s, c.normal, target, gap > 0.0 ? kProximityFraction * gap / h : 0.0, K, &surface, &cache});
+    const int first = static_cast<int>(entries_.size());
+    for (int k = 0; k < s.size; ++k) {
+      const auto j = static_cast<std::size_t>(k);
+      entries_.push_back({s.particle[j], s.alpha[j], s.alpha[j] * inv_mass_[s.particle[j]]});
+    }
+    contacts_.push_back({first, s.size, c.normal, target,
+                         gap > 0.0 ? kProximityFraction * gap / h : 0.0, K, 1.0 / K, &surface,
+                         &cache});
     return true;
   }
 

@@ -74,7 +74,9 @@ class CollisionSolver {
   static constexpr double kCcdSeparation = 0.1;      // of the thickness, after a CCD impulse
   static constexpr double kCcdTolerance = 0.01;      // of the thickness: "they meet"
   static constexpr int kCcdPasses = 8;
-  static constexpr int kContactIterations = 32;      // projected Gauss–Seidel sweeps, at most
+  // Projected Gauss–Seidel sweeps, at most: Box2D's default velocity iterations (Catto 2005);
+  // with the warm start, resting contacts need few (engine/README.md §15, "Cost").
+  static constexpr int kContactIterations = 8;
   static constexpr double kContactTolerance = 1e-9;  // m/s: a sweep changing less has converged
 
  private:
@@ -135,23 +137,34 @@ class CollisionSolver {
   // (or the restitution's), with friction (a continuous-detection impulse, alone).
   bool respond(const Stencil& s, const Eigen::Vector3d& n, double vn_target, double vn0,
                const Surface& surface);
-  // A proximity contact and its accumulated impulses (N·s): normal λ_n ≥ 0 and friction λ_t on
-  // the velocities, λ_w ≥ 0 on the positions only (the recovery).
+  // One particle of a proximity contact: α_j and α_j / m_j (the impulse's share, Δu_j = α_j P /
+  // m_j). Held in one flat array (entries_) rather than in a Stencil per contact, which is 32
+  // entries long for a jelly's embedded surface: the solve's sweeps stream these.
+  struct Entry {
+    int particle;
+    double alpha, weight;
+  };
+  // A proximity contact, its particles entries_[first, first + size), and its accumulated
+  // impulses (N·s): normal λ_n ≥ 0 and friction λ_t on the velocities, λ_w ≥ 0 on the positions
+  // only (the recovery).
   struct Contact {
-    Stencil stencil;
+    int first, size;
     Eigen::Vector3d normal;
     double target;    // relative normal velocity to reach at least, m/s
     double recovery;  // relative normal path speed of the positions' share, m/s
     double K;         // Σ α² / m: relative velocity change per unit impulse, 1/kg
+    double inv_K;     // 1 / K, kg (the sweeps multiply by it instead of dividing)
     const Surface* surface;
     PairCache* cache;
     double normal_impulse = 0.0;
     Eigen::Vector3d friction_impulse = Eigen::Vector3d::Zero();
     double recovery_impulse = 0.0;
   };
+  Eigen::Vector3d relative(const Contact& c, const Eigen::Matrix3Xd& velocity) const;
+  void apply(const Contact& c, const Eigen::Vector3d& P, Eigen::Matrix3Xd& into) const;
   double mass_weight(const Stencil& s) const;
   void apply(const Stencil& s, const Eigen::Vector3d& P, Eigen::Matrix3Xd& into);
-  void solve_contacts(bool again);  // the proximity contacts' impulses, into u_ and w_
+  int solve_contacts(bool again);  // the proximity contacts' impulses, into u_ and w_; sweeps
   bool pair_allowed(int body_a, int body_b) const;
   double pair_thickness(int body_a, int body_b) const;
   const Surface& pair_surface(int body_a, int body_b) const;
@@ -187,6 +200,8 @@ class CollisionSolver {
   std::vector<int> zone_pin_, zone_count_;
   std::vector<Stencil> meeting_;   // pairs found meeting by the last detect pass
   std::vector<Contact> contacts_;  // this step's proximity contacts
+  std::vector<Entry> entries_;     // their particles
+  Eigen::Matrix3Xd velocity_;      // u_ − w_ during the contacts' solve
 };
 
 }  // namespace ressort::collide
