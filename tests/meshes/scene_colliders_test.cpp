@@ -66,9 +66,9 @@ TEST(SceneColliders, EveryShapeIsRead) {
   EXPECT_EQ(b.half_extents, Eigen::Vector3d(1, 2, 3));
   EXPECT_LT((b.rotation * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-15);
   const Capsule c = std::get<Capsule>(
-      only_collider(with(R"({"capsule": {"a": [0, 0, 0], "b": [0, 1, 0], "radius": 0.25}})"))
-          .shape);
-  EXPECT_EQ(c.b, Eigen::Vector3d(0, 1, 0));
+      only_collider(with(R"({"capsule": {"a": [2, 0, 0], "b": [2, 1, 0], "radius": 0.25}})"))
+          .shape);  // beside the block at the origin, which must not start inside it
+  EXPECT_EQ(c.b, Eigen::Vector3d(2, 1, 0));
   EXPECT_EQ(c.radius, 0.25);
   const Collider moving = only_collider(
       with(R"({"plane": {"normal": [0, 1, 0]}, "velocity": [1, 0, 0], "restitution": 0.7})"));
@@ -104,6 +104,67 @@ TEST(SceneColliders, BadCollidersGiveOneLineMessages) {
     EXPECT_EQ(message.rfind(c.message, 0), 0u) << message << "\nexpected to start with\n"
                                                << c.message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+// A body that starts inside a collider (engine/README.md §8.6): jelly_drop.json's 6×6×6 lattice
+// cube of 0.2 m centred on the floor, half of it below, is refused naming the collider, the body
+// and how many particles; with push_out_of_colliders those particles start on the floor, directly
+// above where they were, and the others where they were, bit for bit.
+TEST(SceneColliders, ABodyStartingInsideAColliderIsRefusedOrPushedOut) {
+  const fs::path jelly = fs::path(RESSORT_SCENES_DIR) / "jelly_drop.json";
+  const std::vector<std::string> centred = {"/mesh/translation/1=0"};
+  try {
+    load_scene(jelly, centred);
+    ADD_FAILURE() << "loaded";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("jelly_drop.json: /colliders/0: 108 of the 216 particles of body "
+                      "'jelly_drop' start inside this collider (the deepest 0.1 m below its "
+                      "surface)",
+                      0),
+              0u)
+        << m;
+    EXPECT_NE(m.find("set /push_out_of_colliders to true"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+  std::vector<std::string> free = centred;
+  free.push_back("/colliders=[]");
+  const Scene before = load_scene(jelly, free);
+  std::vector<std::string> pushed = centred;
+  pushed.push_back("/push_out_of_colliders=true");
+  const Scene after = load_scene(jelly, pushed);
+  ASSERT_EQ(after.initial.x.cols(), before.initial.x.cols());
+  int moved = 0;
+  for (Eigen::Index i = 0; i < before.initial.x.cols(); ++i) {
+    const Eigen::Vector3d x0 = before.initial.x.col(i), x = after.initial.x.col(i);
+    if (x0.y() >= 0.0) {
+      EXPECT_EQ(x, x0) << i;
+    } else {
+      ++moved;
+      // The floor's normal is +y: x − d n changes y only, to y − (y − 0) = 0 exactly.
+      EXPECT_EQ(x, Eigen::Vector3d(x0.x(), 0.0, x0.z())) << i;
+    }
+    EXPECT_EQ(after.bodies[0].def.positions.col(i), x) << i;
+  }
+  EXPECT_EQ(moved, 108);
+
+  // Resting exactly on the floor is not inside (the cube's bottom at y = 0).
+  const std::vector<std::string> resting = {"/mesh/translation/1=0.1"};
+  EXPECT_NO_THROW(load_scene(jelly, resting));
+
+  // Pushed out of a ceiling at y = 0.55 into a floor at y = 0.58: still inside the ceiling.
+  const std::vector<std::string> overlap = {
+      "/colliders/0={\"plane\": {\"normal\": [0, -1, 0], \"point\": [0, 0.55, 0]}}",
+      "/colliders/1={\"plane\": {\"normal\": [0, 1, 0], \"point\": [0, 0.58, 0]}}",
+      "/push_out_of_colliders=true"};
+  try {
+    load_scene(jelly, overlap);
+    ADD_FAILURE() << "loaded";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("/colliders/0: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("are still inside this collider"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -325,7 +325,7 @@ const BadCase bad_cases[] = {
     {"unknown_top_key", "\"pins\"", "\"gravity\": [0, -9.81, 0], \"pins\"",
      "unknown_top_key.json: /gravity: unknown key, got [0,-9.81,0] (allowed keys: $schema, name, "
      "integrator, dt, duration, frame_rate, particles, pins, springs, mesh, forces, collision, "
-     "colliders, solver, guard, bodies)"},
+     "colliders, push_out_of_colliders, solver, guard, bodies)"},
     {"unknown_spring_key", "\"stiffness\"", "\"stifness\"",
      "unknown_spring_key.json: /springs/0/stifness: unknown key, got 100 (allowed keys: "
      "particles, stiffness, rest_length, damping)"},
@@ -488,7 +488,7 @@ TEST_F(SceneFiles, OverriddenValuesAreValidatedLikeTheFile) {
   EXPECT_EQ(load_error(file, {"/stiffness=1"}),
             "base.json: /stiffness: unknown key, got 1 (allowed keys: $schema, name, integrator, "
             "dt, duration, frame_rate, particles, pins, springs, mesh, forces, collision, "
-            "colliders, solver, guard, bodies)");
+            "colliders, push_out_of_colliders, solver, guard, bodies)");
 }
 
 TEST_F(SceneFiles, MalformedOverrides) {

@@ -51,6 +51,17 @@ struct Collider {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< m/s
 };
 
+/// Where a point is relative to a collider's surface.
+struct SurfaceDistance {
+  double distance;         ///< signed distance to the surface, m (negative: inside the solid)
+  Eigen::Vector3d normal;  ///< outward unit normal at the nearest surface point
+};
+
+/// The signed distance from x to `c`'s surface at t = 0 (its shape as defined, before it moves):
+/// x − distance · normal is the nearest surface point. Scenes use it to find bodies that start
+/// inside a collider (engine/README.md §8, "Starting inside a collider").
+SurfaceDistance surface_distance(const Collider& c, const Eigen::Vector3d& x);
+
 /// The plane through `point` with unit normal `normal`.
 inline Plane plane_through(const Eigen::Vector3d& point, const Eigen::Vector3d& normal) {
   const Eigen::Vector3d n = normal.normalized();

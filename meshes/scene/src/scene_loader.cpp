@@ -9,6 +9,7 @@
 #include "json_file.hpp"
 #include "json_node.hpp"
 #include "overrides.hpp"
+#include "ressort/collider.hpp"
 #include "ressort/definition.hpp"
 #include "ressort/integrator.hpp"
 
@@ -118,10 +119,62 @@ decltype(Collider::shape) read_shape(const JsonNode& node) {
                  shape.member("radius", fix).number("radius in m, > 0")};
 }
 
+/// A particle is inside a collider when it is farther in than this, m: a body placed exactly on a
+/// surface (a jelly on its floor, a mesh vertex at y = 0 computed as −1e-17) is not.
+constexpr double kInsideTolerance = 1e-9;
+
+/// What start_outside() does with the particles inside a collider.
+enum class Inside {
+  refuse,      // the scene is bad input
+  push_out,    // they are moved onto the surface
+  still_there  // after the push-out: bad input too
+};
+
+/// The bodies' particles inside collider `c` (`node`) at t = 0 (engine/README.md §8.6): moved
+/// onto its surface along its outward normal, or the scene is refused, naming the collider, the
+/// body and how many particles.
+void start_outside(const JsonNode& node, const Collider& c, Scene& scene, Inside what) {
+  const bool push_out = what == Inside::push_out;
+  for (SceneBody& body : scene.bodies) {
+    int inside = 0;
+    double deepest = 0.0;
+    for (int i = 0; i < body.def.size(); ++i) {
+      const SurfaceDistance d = surface_distance(c, body.def.positions.col(i));
+      if (!(d.distance < -kInsideTolerance)) continue;
+      ++inside;
+      deepest = std::max(deepest, -d.distance);
+      if (!push_out) continue;
+      const Eigen::Vector3d x = body.def.positions.col(i) - d.distance * d.normal;
+      body.def.positions.col(i) = x;
+      scene.initial.x.col(body.first_particle + i) = x;
+    }
+    if (inside == 0 || push_out) continue;
+    const std::string problem =
+        std::to_string(inside) + " of the " + std::to_string(body.def.size()) +
+        " particles of body '" + body.name + "' " +
+        (what == Inside::refuse ? "start" : "are still") + " inside this collider (the deepest " +
+        detail::render(deepest) + " m below its surface)";
+    if (what == Inside::refuse) {
+      node.fail(problem,
+                "move the body out of it (its particles' positions, or its mesh's translation), "
+                "or set /push_out_of_colliders to true to move them onto its surface before the "
+                "run");
+    }
+    node.fail(problem + " after being pushed out of the later colliders",
+              "move the body out of the colliders where they overlap");
+  }
+}
+
 /// "colliders": supports with Coulomb friction (μd ≤ μs) and restitution; absent = no contact.
+/// Bodies must start outside them, or be pushed out ("push_out_of_colliders": true).
 void read_colliders(const JsonNode& root, Scene& scene, std::string_view file) {
   const auto colliders = root.optional_member("colliders");
   if (!colliders) return;
+  bool push_out = false;
+  if (const auto p = root.optional_member("push_out_of_colliders")) {
+    push_out = p->boolean(
+        "true to move particles that start inside a collider onto its surface, default false");
+  }
   const std::size_t n = colliders->expect_array(
       "an array of colliders {\"plane\": {...}, \"static_friction\": μs, \"dynamic_friction\": "
       "μd}");
@@ -145,7 +198,14 @@ void read_colliders(const JsonNode& root, Scene& scene, std::string_view file) {
       c.velocity = v->vector3("collider velocity [vx, vy, vz] in m/s, default 0");
     }
     if (const auto bad = check_collider(c)) refuse(file, node.pointer(), *bad);
+    start_outside(node, c, scene, push_out ? Inside::push_out : Inside::refuse);
     scene.model.colliders.push_back(std::move(c));
+  }
+  // A particle pushed out of one collider into an earlier one is refused: no surface point
+  // outside both was found along the normals.
+  if (push_out) {
+    for (std::size_t k = 0; k < n; ++k)
+      start_outside(colliders->element(k), scene.model.colliders[k], scene, Inside::still_there);
   }
 }
 
@@ -313,10 +373,10 @@ void read_bodies(const JsonNode& root, const JsonNode& list, const std::filesyst
 /// The whole scene from a validated-as-we-go document.
 Scene read_scene(const JsonNode& root, const std::filesystem::path& file,
                  std::string_view file_name) {
-  root.expect_object(
-      {"$schema", "name", "integrator", "dt", "duration", "frame_rate", "particles", "pins",
-       "springs", "mesh", "forces", "collision", "colliders", "solver", "guard", "bodies"},
-      "a scene is an object; see meshes/scene/README.md");
+  root.expect_object({"$schema", "name", "integrator", "dt", "duration", "frame_rate", "particles",
+                      "pins", "springs", "mesh", "forces", "collision", "colliders",
+                      "push_out_of_colliders", "solver", "guard", "bodies"},
+                     "a scene is an object; see meshes/scene/README.md");
   Scene scene;
   scene.source = file;
   if (const auto schema = root.optional_member("$schema"))
