@@ -7,6 +7,28 @@ endif()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# gtest_discover_tests for `target`, with PROPERTIES on every test; the tests named in HEAVY
+# (Suite.Name) get the label `heavy` besides: minutes of physics under the sanitizers (15-40x
+# slower there), which the asan test preset leaves to the release suite (CMakePresets.json,
+# README.md "Development"). The sanitizers still see the same code through the shorter tests.
+function(ressort_discover_tests target)
+  cmake_parse_arguments(T "" "" "HEAVY;PROPERTIES" ${ARGN})
+  set(args DISCOVERY_TIMEOUT 60)
+  if(T_PROPERTIES)
+    list(APPEND args PROPERTIES ${T_PROPERTIES})
+  endif()
+  if(NOT T_HEAVY)
+    gtest_discover_tests(${target} ${args})
+    return()
+  endif()
+  list(JOIN T_HEAVY ":" heavy)
+  gtest_discover_tests(${target} ${args} TEST_FILTER "-${heavy}")
+  if(NOT T_PROPERTIES)
+    list(APPEND args PROPERTIES)
+  endif()
+  gtest_discover_tests(${target} ${args} LABELS heavy TEST_FILTER "${heavy}")
+endfunction()
+
 # Shared scenes and meshes for tests: the scene suite of the repo, and the reference meshes of
 # ../shared when present (tests skip with a message when they are absent).
 set(RESSORT_SCENES_DIR ${PROJECT_SOURCE_DIR}/compare/scenes)

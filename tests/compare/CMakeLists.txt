@@ -18,7 +18,10 @@ target_compile_definitions(compare_tests PRIVATE
   RESSORT_CLI="$<TARGET_FILE:ressort>"
   RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
 add_dependencies(compare_tests ressort)
-gtest_discover_tests(compare_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+ressort_discover_tests(compare_tests PROPERTIES TIMEOUT 900
+  HEAVY BulletAgreement.HangingClothScene BulletAgreement.HangingClothInCode
+        BulletBodies.ASelfCollidingClothFoldsOverARodWithoutCrossingItself
+        CompareCommand.EveryShippedSceneInEveryBulletMode)
 
 # A cloth folding onto itself, checked by the exact intersection count every 10 ms, and the
 # colliding scenes through `ressort compare` in both engines, the sweep's reference of a contact
@@ -33,4 +36,4 @@ target_compile_definitions(compare_long_tests PRIVATE
   RESSORT_CLI="$<TARGET_FILE:ressort>"
   RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
 add_dependencies(compare_long_tests ressort)
-gtest_discover_tests(compare_long_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS long TIMEOUT 900)
+ressort_discover_tests(compare_long_tests PROPERTIES LABELS long TIMEOUT 900)

@@ -27,4 +27,4 @@ add_executable(engine_tests
 )
 target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE ressort::engine GTest::gtest_main ressort_warnings)
-gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 60)
+ressort_discover_tests(engine_tests HEAVY DampedStableStep.MatchesTheExactSpectralRadiusOnAMassRatioChain)

@@ -88,4 +88,4 @@ target_compile_definitions(mesh_tests PRIVATE
   RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}"
   RESSORT_MODELS_DIR="${PROJECT_SOURCE_DIR}/meshes/models"
   RESSORT_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes")
-gtest_discover_tests(mesh_tests DISCOVERY_TIMEOUT 60)
+ressort_discover_tests(mesh_tests HEAVY Cloth.HangingClothFromObjSettlesWithoutNan)
