@@ -1,5 +1,7 @@
-# ressort::engine — the physics. Depends on Eigen and the standard library only.
+# ressort::engine — the physics. Depends on Eigen, the standard library and the compiler's OpenMP
+# runtime (the threaded spring pass, engine/README.md §12; GCC's libgomp, clang's libomp).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_library(ressort_engine
   src/body_def.cpp
@@ -21,6 +23,7 @@ add_library(ressort_engine
   src/collide/geometry.cpp
   src/forces/gravitation.cpp
   src/forces/springs.cpp
+  src/forces/spring_pass.cpp
   src/forces/wind.cpp
   src/integrators/explicit_euler.cpp
   src/integrators/semi_implicit_euler.cpp
@@ -37,10 +40,15 @@ set_target_properties(ressort_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME r
 target_include_directories(ressort_engine
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ressort_engine PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:ressort_warnings>)
+target_link_libraries(ressort_engine PUBLIC Eigen3::Eigen
+                      PRIVATE OpenMP::OpenMP_CXX $<BUILD_INTERFACE:ressort_warnings>)
 # Determinism: same binary and inputs give bit-identical trajectories (no fused multiply-add
 # contraction that depends on the optimizer's choices). engine/README.md §11.
 target_compile_options(ressort_engine PRIVATE -ffp-contract=off)
+# The engine chooses its threads (WorldSettings::threads, the spring pass only): Eigen, compiled
+# with OpenMP on, would otherwise split its own products over every core on its own, a pool
+# whose spinning threads slowed two implicit-Euler tests run side by side 7-fold.
+target_compile_definitions(ressort_engine PRIVATE EIGEN_DONT_PARALLELIZE)
 
 install(TARGETS ressort_engine EXPORT ressortTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

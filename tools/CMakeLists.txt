@@ -12,6 +12,7 @@ add_executable(ressort
   ressort/output_set.cpp
   ressort/interrupt.cpp
   ressort/stability_command.cpp
+  ressort/threads_option.cpp
   ressort/plots_dir.cpp
 )
 target_link_libraries(ressort PRIVATE ressort::scene ressort::engine CLI11::CLI11 fmt::fmt

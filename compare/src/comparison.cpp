@@ -75,6 +75,7 @@ Comparison run_comparison(const scene::Scene& scene, const ComparisonOptions& op
   };
   Comparison c;
   c.scene = scene.name;
+  c.threads = scene.settings.threads;
   c.source = scene.source;
   c.dt = options.dt.value_or(scene.settings.dt);
   c.repeats = options.repeats;

@@ -278,8 +278,12 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
         "and the failure checks excluded), the others re-run the same steps with nothing else; "
         "repeats stop once a run's stepping has taken "
      << detail::format("%g", c.timing_budget) << " s. Measured on " << machine_info().cpu << " ("
-     << std::thread::hardware_concurrency()
-     << " hardware threads; every run single-threaded), compiler " << __VERSION__ << ".\n\n";
+     << std::thread::hardware_concurrency() << " hardware threads; "
+     << (c.threads == 1 ? std::string("every run single-threaded")
+                        : detail::format("ressort's force pass on %d threads, Bullet's runs "
+                                         "single-threaded",
+                                         c.threads))
+     << "), compiler " << __VERSION__ << ".\n\n";
   for (const RunResult& r : c.runs)
     if (!r.solver.empty()) md << "- " << r.spec.id() << ": " << r.solver << "\n";
   md << "\n";

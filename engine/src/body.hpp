@@ -29,8 +29,10 @@ struct DrivenPin {
 };
 
 struct Body {
-  Body(std::shared_ptr<const Model> m, State initial, SurfaceMap map, const GuardSettings& checks)
+  Body(std::shared_ptr<const Model> m, State initial, SurfaceMap map, const GuardSettings& checks,
+       int thread_count)
       : model(std::move(m)),
+        threads(thread_count),
         surface(std::move(map)),
         buffers(model->size()),
         state(std::move(initial)),
@@ -38,7 +40,7 @@ struct Body {
         reaction(Eigen::Matrix3Xd::Zero(3, model->size())),
         scratch(3, model->size()) {
     loads.surface = &surface;
-    dynamics = std::make_unique<Dynamics>(*model, &loads);
+    dynamics = std::make_unique<Dynamics>(*model, &loads, threads);
     for (int i = 0; i < model->size(); ++i)
       if (model->is_pinned(i)) state.v.col(i).setZero();
     next = state;
@@ -51,8 +53,9 @@ struct Body {
     if (!owned) {
       owned = std::make_shared<Model>(*model);
       model = owned;
-      dynamics = std::make_unique<Dynamics>(*model, &loads);
+      dynamics = std::make_unique<Dynamics>(*model, &loads, threads);
       implicit.reset();
+      buffers.start_valid = false;
     }
     return *owned;
   }
@@ -65,6 +68,7 @@ struct Body {
   /// world from this state.
   void restart() {
     buffers.history_valid = false;
+    buffers.start_valid = false;
     if (implicit) implicit->reset_warm_start();
   }
   /// The guard's load term for the inputs, N: Σ |input force|, the grab spring's pull, and the
@@ -100,6 +104,7 @@ struct Body {
 
   std::shared_ptr<const Model> model;        // as stepped now
   std::shared_ptr<Model> owned;              // == model once the world owns a copy
+  int threads;                               // of the spring pass (WorldSettings::threads)
   std::vector<double> stiffness0, damping0;  // the definition's k and c (for the scales)
   SurfaceMap surface;
   Loads loads;

@@ -272,6 +272,9 @@ std::optional<DefinitionIssue> check_settings(const WorldSettings& s) {
   if (s.max_substeps < 1)
     return DefinitionIssue{"/max_substeps", "must be >= 1", std::to_string(s.max_substeps),
                            "internal steps per frame at most, e.g. 8"};
+  if (s.threads < 1)
+    return DefinitionIssue{"/threads", "must be >= 1", std::to_string(s.threads),
+                           "threads of a body's force pass, e.g. 2"};
   if (auto bad = positive("/solver/tolerance", s.solver.tolerance,
                           "CG relative residual tolerance, > 0, e.g. 1e-10"))
     return bad;

@@ -7,12 +7,15 @@
 
 namespace ressort {
 
-Dynamics::Dynamics(const Model& model, const Loads* loads) : model_(model), loads_(loads) {
+Dynamics::Dynamics(const Model& model, const Loads* loads, int threads)
+    : model_(model), loads_(loads), threads_(threads) {
   refresh();
 }
 
 void Dynamics::refresh() {
   const Model& model = model_;
+  ++generation_;
+  springs_.prepare(model.springs, model.size(), threads_);
   inverse_mass_.resize(model.size());
   for (int i = 0; i < model.size(); ++i) {
     inverse_mass_[i] = model.is_pinned(i) ? 0.0 : 1.0 / model.mass[i];
@@ -35,12 +38,15 @@ void Dynamics::refresh() {
   }
 }
 
-void Dynamics::forces(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
-                      Eigen::Matrix3Xd& F) const {
+void Dynamics::forces(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& F,
+                      double* elastic) const {
   ++evaluations_;
-  F = state_independent_force_;
-  if (model_.viscous_drag != 0.0) F -= model_.viscous_drag * v;  // course: frottement visqueux
-  forces::add_spring_forces(model_.springs, x, v, F);
+  if (model_.viscous_drag != 0.0) {
+    F = state_independent_force_ - model_.viscous_drag * v;  // course: frottement visqueux
+  } else {
+    F = state_independent_force_;
+  }
+  springs_.add(model_.springs, x, v, F, elastic);
   if (model_.gravitation) forces::add_gravitation_forces(*model_.gravitation, model_.mass, x, F);
   if (loads_) {
     if (loads_->wind) add_wind(x, v, F);
@@ -75,8 +81,8 @@ void Dynamics::add_grab(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
 }
 
 void Dynamics::acceleration(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
-                            Eigen::Matrix3Xd& a) const {
-  forces(x, v, a);
+                            Eigen::Matrix3Xd& a, double* elastic) const {
+  forces(x, v, a, elastic);
   scale_by_inverse_mass(a);
 }
 

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "forces/spring_pass.hpp"
 #include "loads.hpp"
 #include "ressort/model.hpp"
 
@@ -13,17 +14,22 @@ namespace ressort {
 
 class Dynamics {
  public:
-  /// Forces of `model`, plus the inputs in `loads` when given (both must outlive this object).
-  explicit Dynamics(const Model& model, const Loads* loads = nullptr);
+  /// Forces of `model`, plus the inputs in `loads` when given (both must outlive this object);
+  /// the spring pass on up to `threads` threads (bit-identical results for every count).
+  explicit Dynamics(const Model& model, const Loads* loads = nullptr, int threads = 1);
 
-  /// Re-reads the masses, pins, gravity, constant loads and input forces after a change.
+  /// Re-reads the masses, pins, springs, gravity, constant loads and input forces after a
+  /// change; a new generation().
   void refresh();
 
-  /// F(x, v), N, into F (3×N, overwritten). Counted in evaluations().
-  void forces(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& F) const;
-  /// a = M⁻¹ F(x, v), m/s², into a (3×N, overwritten); zero on pinned particles.
-  void acceleration(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
-                    Eigen::Matrix3Xd& a) const;
+  /// F(x, v), N, into F (3×N, overwritten); the springs' elastic energy at x, J, into *elastic
+  /// when not null (from the same pass). Counted in evaluations().
+  void forces(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& F,
+              double* elastic = nullptr) const;
+  /// a = M⁻¹ F(x, v), m/s², into a (3×N, overwritten); zero on pinned particles. *elastic as
+  /// forces().
+  void acceleration(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& a,
+                    double* elastic = nullptr) const;
   /// M⁻¹ [(∂F/∂x) dx + (∂F/∂v) dv], m/s², into out (3×N, overwritten): the directional
   /// derivative of a (Taylor-2 uses it for ȧ); exact for every term but the wind, whose
   /// derivative is a forward difference (relative error ~1e-7, far below Taylor-2's O(h)).
@@ -42,6 +48,10 @@ class Dynamics {
   std::int64_t evaluations() const { return evaluations_; }
   /// 1/m_i, 1/kg; 0 for pinned particles.
   const Eigen::VectorXd& inverse_mass() const { return inverse_mass_; }
+  /// Counts refresh() calls: an acceleration computed in an earlier generation is stale.
+  std::uint64_t generation() const { return generation_; }
+  /// Threads the spring pass uses (1 for bodies of few springs).
+  int threads() const { return springs_.threads(); }
 
  private:
   void add_wind(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& F) const;
@@ -53,6 +63,9 @@ class Dynamics {
   Eigen::Matrix3Xd state_independent_force_;  // m_i g plus the constant loads and inputs, N
   mutable Eigen::Matrix3Xd xs_, vs_, fs_;     // the wind's forward difference, sized by refresh
   mutable std::int64_t evaluations_ = 0;      // forces() calls; a counter, not state
+  int threads_;
+  forces::SpringPass springs_;
+  std::uint64_t generation_ = 0;
 };
 
 }  // namespace ressort

@@ -50,10 +50,14 @@ void BlowUpGuard::rebase(const Model& model, const State& state, double extra_lo
   energy_scale_ = guard_energy_scale(model, state, extra_load);
 }
 
-GuardVerdict BlowUpGuard::check(const Model& model, const State& state) const {
+GuardVerdict BlowUpGuard::check(const Model& model, const State& state,
+                                std::optional<double> elastic) const {
   GuardVerdict verdict;
   if (!settings_.enabled) return verdict;
-  // One pass over the particles for finiteness and bounds, stopping at the first offender.
+  // One pass over the particles: finiteness and bounds, stopping at the first offender, and the
+  // kinetic and gravity terms with compute_energy's arithmetic (the same value, bit for bit).
+  const bool energy = settings_.energy_factor > 0.0;
+  Energy e;
   for (Eigen::Index i = 0; i < state.x.cols(); ++i) {
     if (!state.x.col(i).allFinite() || !state.v.col(i).allFinite()) {
       verdict.outcome = StepOutcome::non_finite;
@@ -64,9 +68,14 @@ GuardVerdict BlowUpGuard::check(const Model& model, const State& state) const {
       verdict.particle = static_cast<int>(i);
       return verdict;
     }
+    if (energy) {
+      e.kinetic += 0.5 * model.mass[i] * state.v.col(i).squaredNorm();
+      if (model.gravity) e.gravity -= model.mass[i] * model.gravity->dot(state.x.col(i));
+    }
   }
-  if (settings_.energy_factor > 0.0) {
-    verdict.energy = compute_energy(model, state).total();
+  if (energy) {
+    complete_energy(model, state, e, elastic);
+    verdict.energy = e.total();
     if (verdict.energy - reference_energy_ > (settings_.energy_factor - 1.0) * energy_scale_) {
       verdict.outcome = StepOutcome::energy_growth;
     }

@@ -194,6 +194,7 @@ struct World::Impl {
     const std::int64_t evaluations_before = dyn.evaluations();
     Buffers& buf = b.buffers;
     State& next = b.next;
+    buf.want_elastic = wants_energy();
     // The integrator, chosen once per step (never per spring).
     switch (settings.integrator) {
       case Integrator::explicit_euler:
@@ -331,6 +332,41 @@ struct World::Impl {
     });
   }
 
+  bool wants_energy() const { return settings.guard.enabled && settings.guard.energy_factor > 0.0; }
+
+  // The step's last force pass (engine/README.md §16), once b.next is final (after supports,
+  // collisions and implicit Euler's re-solve): the schemes that start from a(x, v) evaluate it
+  // here at b.next, with the springs' elastic energy for the guard from the same lengths, and the
+  // next step reuses it as its first stage if this one is accepted (first same as last).
+  // Störmer–Verlet and leapfrog evaluated a at next.x inside the step: its energy holds unless a
+  // support, a collision or a driven pin moved a particle since. Implicit Euler, and those moved
+  // states, leave the energy to the guard's own pass over the springs.
+  std::optional<double> finish_step(Body& b) {
+    Buffers& buf = b.buffers;
+    buf.start_valid = false;
+    const bool energy = wants_energy();
+    switch (settings.integrator) {
+      case Integrator::implicit_euler:
+        return std::nullopt;
+      case Integrator::stormer_verlet:
+      case Integrator::leapfrog: {
+        const bool moved = b.contacts > 0 || b.collided_any || !b.driven.empty();
+        if (energy && !moved) return buf.elastic;
+        return std::nullopt;
+      }
+      default: {
+        const Dynamics& dyn = *b.dynamics;
+        const std::int64_t before = dyn.evaluations();
+        double elastic = 0.0;
+        dyn.acceleration(b.next.x, b.next.v, buf.a, energy ? &elastic : nullptr);
+        b.step_evaluations += dyn.evaluations() - before;
+        buf.start_generation = dyn.generation();
+        if (energy) return elastic;
+        return std::nullopt;
+      }
+    }
+  }
+
   // The guard's verdict on every body's step, into verdicts[slot]. Bodies that collide with each
   // other exchange energy (a cloth hit by a jelly gains what the jelly loses), so their energy
   // check is on their sum: refused when Σ E − Σ E_ref > (f − 1) Σ E_scale. That sum passes
@@ -341,7 +377,7 @@ struct World::Impl {
     for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
       Body* b = bodies[slot].body.get();
       if (!b) continue;
-      verdicts[slot] = b->guard.check(*b->model, b->next);
+      verdicts[slot] = b->guard.check(*b->model, b->next, finish_step(*b));
       if (!b->collision.with_bodies) continue;
       energy += verdicts[slot].energy;
       reference += b->guard.reference_energy();
@@ -387,8 +423,12 @@ struct World::Impl {
       for (const DrivenPin& p : b->driven) b->next.v.col(p.particle) = p.velocity;
     }
     if (refused) return false;
+    const bool first_same_as_last = settings.integrator != Integrator::implicit_euler &&
+                                    settings.integrator != Integrator::stormer_verlet &&
+                                    settings.integrator != Integrator::leapfrog;
     each_body([&](Body& b) {
       std::swap(b.state, b.next);
+      b.buffers.start_valid = first_same_as_last;
       b.state.step = next_step;
       b.state.t = next_t;
       b.has_previous = true;
@@ -437,7 +477,7 @@ World::World(Model model, State initial, WorldSettings settings)
 World::World(std::shared_ptr<const Model> model, State initial, WorldSettings settings)
     : impl_(std::make_unique<Impl>()) {
   assert(initial.x.cols() == model->size() && initial.v.cols() == model->size());
-  assert(settings.dt > 0.0);
+  assert(settings.dt > 0.0 && settings.threads >= 1);
   impl_->settings = settings;
   impl_->gravity = model->gravity;
   impl_->set_time(initial.t, initial.step);
@@ -445,7 +485,7 @@ World::World(std::shared_ptr<const Model> model, State initial, WorldSettings se
   for (const Collider& c : model->colliders) impl_->insert(c, 0.0);
   SurfaceMap none;
   impl_->insert(std::make_unique<Body>(std::move(model), std::move(initial), std::move(none),
-                                       settings.guard));
+                                       settings.guard, settings.threads));
 }
 
 World::~World() = default;
@@ -461,7 +501,7 @@ BodyId World::add_body(const BodyDef& def) {
   s.step = impl_->step;
   auto body = std::make_unique<Body>(model, std::move(s),
                                      SurfaceMap(def.triangles, def.embedding, def.size()),
-                                     impl_->settings.guard);
+                                     impl_->settings.guard, impl_->settings.threads);
   body->owned = model;
   body->loads.aerodynamics = def.aerodynamics;
   body->collision = def.collision;
@@ -642,6 +682,7 @@ void World::drive_pin(BodyId id, int particle, const Eigen::Vector3d& position,
   *pin = DrivenPin{particle, position, velocity, impl_->t};
   b.state.x.col(particle) = position;
   b.state.v.col(particle) = velocity;
+  b.buffers.start_valid = false;  // its springs pull differently now
   b.rebase_guard = true;
 }
 

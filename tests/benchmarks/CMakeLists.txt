@@ -7,6 +7,14 @@ target_link_libraries(engine_step_bench PRIVATE ressort::engine benchmark::bench
 add_test(NAME benchmark.engine_step.smoke
          COMMAND engine_step_bench --benchmark_min_time=0.001 --benchmark_filter=rk4|implicit)
 
+# The step against this machine's limit: semi-implicit Euler with and without the guard, a
+# hand-written loop, implicit Euler, threads (engine/README.md §16).
+add_executable(step_cost_bench step_cost_bench.cpp)
+target_include_directories(step_cost_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
+target_link_libraries(step_cost_bench PRIVATE ressort::engine benchmark::benchmark ressort_warnings)
+add_test(NAME benchmark.step_cost.smoke
+         COMMAND step_cost_bench --benchmark_min_time=0.001 --benchmark_filter=/32/)
+
 # Self-collision of a folded cloth, 32², 64², 128², with and without (engine/README.md §15).
 add_executable(collision_bench collision_bench.cpp)
 target_include_directories(collision_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)

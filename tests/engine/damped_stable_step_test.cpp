@@ -182,6 +182,34 @@ TEST(DampedStableStep, MatchesTheExactSpectralRadiusOnAMassRatioChain) {
   }
 }
 
+// The one-step test the run's warning uses agrees with the exact limit on either side of it (the
+// predictor's accuracy, [−0.6%, +0.4%], leaves 1% each way to spare).
+TEST(DampedStableStep, OneStepTestAgreesWithTheExactLimit) {
+  for (const double zeta : {0.05, 0.5, 1.5}) {
+    const Chain chain{{1.0, 1.0}, 100.0, {2.0 * zeta * 10.0}};
+    const Eigen::MatrixXd A = chain.a_matrix();
+    const Model model = chain.model();
+    for (const Integrator i : kWithLimit) {
+      const double exact =
+          exact_limit([&](double h) { return spectral_radius(step_matrix(i, A, h)); }, 1e-4);
+      EXPECT_TRUE(damped_step_is_stable(model, chain.x(), i, 10.0, 0.99 * exact))
+          << zeta << " " << integrator_name(i);
+      EXPECT_FALSE(damped_step_is_stable(model, chain.x(), i, 10.0, 1.01 * exact))
+          << zeta << " " << integrator_name(i);
+    }
+  }
+  const Chain undamped{{1.0, 1.0}, 100.0, {0.0}};
+  EXPECT_TRUE(damped_step_is_stable(undamped.model(), undamped.x(), Integrator::semi_implicit_euler,
+                                    10.0, 0.199));
+  EXPECT_FALSE(damped_step_is_stable(undamped.model(), undamped.x(),
+                                     Integrator::semi_implicit_euler, 10.0, 0.201));
+  // Explicit Euler grows every undamped mode, at any step (§4).
+  EXPECT_FALSE(damped_step_is_stable(undamped.model(), undamped.x(), Integrator::explicit_euler,
+                                     10.0, 1e-6));
+  EXPECT_TRUE(
+      damped_step_is_stable(undamped.model(), undamped.x(), Integrator::implicit_euler, 10.0, 1e3));
+}
+
 // Implicit Euler is unconditionally stable (§6.1); without damping the prediction is §4's.
 TEST(DampedStableStep, ImplicitEulerAndUndampedNetworks) {
   const Chain damped{{1.0, 1.0}, 100.0, {1.0}}, undamped{{1.0, 1.0}, 100.0, {0.0}};

@@ -2,6 +2,9 @@
 // model is shared read-only between worlds.
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "forces/spring_pass.hpp"
 #include "networks.hpp"
 
 namespace ressort {
@@ -38,6 +41,77 @@ TEST(Determinism, OneStepMethodsRestartExactly) {
     test::run(b, 300);
     EXPECT_TRUE((a.state().x.array() == b.state().x.array()).all()) << integrator_name(i);
     EXPECT_EQ(a.state().step, b.state().step);
+  }
+}
+
+// The threaded spring pass gathers each particle's springs in the order the one-thread pass
+// scatters them (engine/README.md §16), so forces and energy are equal bit for bit, on a network
+// of random springs with a zero-length and a degenerate one among them.
+TEST(Determinism, SpringPassIsBitIdenticalOnEveryThreadCount) {
+  const int n = 3000;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  Eigen::Matrix3Xd x(3, n), v(3, n);
+  for (int i = 0; i < n; ++i) {
+    x.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    v.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  }
+  std::vector<Spring> springs;
+  for (int k = 0; k < 5 * forces::SpringPass::kBlock + 17; ++k) {
+    const int i = pick(rng);
+    int j = pick(rng);
+    if (j == i) j = (i + 1) % n;
+    springs.push_back({i, j, 0.5 + 0.5 * u(rng), 100.0 + 50.0 * u(rng), 0.1 + 0.05 * u(rng)});
+  }
+  springs[3].rest_length = 0.0;               // k d, smooth through ℓ = 0
+  x.col(springs[5].j) = x.col(springs[5].i);  // no direction: no force
+  const Eigen::Matrix3Xd start = Eigen::Matrix3Xd::Constant(3, n, 0.25);
+  Eigen::Matrix3Xd one = start;
+  double e1 = 0.0;
+  forces::SpringPass serial;
+  serial.prepare(springs, n, 1);
+  serial.add(springs, x, v, one, &e1);
+  EXPECT_TRUE(one.allFinite());
+  for (int threads : {2, 3, 5}) {
+    forces::SpringPass pass;
+    pass.prepare(springs, n, threads);
+    EXPECT_EQ(pass.threads(), threads);
+    Eigen::Matrix3Xd many = start;
+    double e = 0.0;
+    pass.add(springs, x, v, many, &e);
+    EXPECT_TRUE((many.array() == one.array()).all()) << threads << " threads";
+    EXPECT_EQ(e, e1) << threads << " threads";
+  }
+}
+
+// Every integrator steps a 64×64 cloth (16,002 springs: split on up to 7 threads) to the same
+// states bit for bit on 1, 2 and 3 threads (WorldSettings::threads).
+TEST(Determinism, EveryIntegratorIsBitIdenticalOnEveryThreadCount) {
+  for (Integrator i : all_integrators()) {
+    std::vector<World> worlds;
+    for (int threads : {1, 2, 3}) {
+      Model model;
+      State state;
+      state.x = test::add_cloth_grid(model, 64, 1.0, 0.0, 1.0, 1000.0, 0.05, false);
+      state.v = Eigen::Matrix3Xd::Zero(3, state.x.cols());
+      model.pinned.assign(static_cast<std::size_t>(state.x.cols()), false);
+      model.pinned[0] = model.pinned[63] = true;
+      model.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
+      WorldSettings settings;
+      settings.integrator = i;
+      settings.dt = 2e-5;
+      settings.threads = threads;
+      worlds.emplace_back(std::move(model), std::move(state), settings);
+    }
+    for (int n = 0; n < 20; ++n)
+      for (World& w : worlds) ASSERT_TRUE(w.step().ok()) << integrator_name(i);
+    for (std::size_t k = 1; k < worlds.size(); ++k) {
+      EXPECT_TRUE((worlds[k].state().x.array() == worlds[0].state().x.array()).all())
+          << integrator_name(i) << ", " << k + 1 << " threads";
+      EXPECT_TRUE((worlds[k].state().v.array() == worlds[0].state().v.array()).all())
+          << integrator_name(i) << ", " << k + 1 << " threads";
+    }
   }
 }
 

@@ -68,6 +68,7 @@ TEST(ShippedScenes, OscillatorHasOnePinnedAnchorAndOneSpring) {
   EXPECT_TRUE(scene.model.constant_forces.empty());
   // Absent "solver" and "guard" keep the engine's defaults.
   EXPECT_EQ(scene.settings.solver.tolerance, ressort::SolverSettings{}.tolerance);
+  EXPECT_EQ(scene.settings.solver.method, ressort::LinearSolver::cg_jacobi);
   EXPECT_EQ(scene.settings.guard.energy_factor, ressort::GuardSettings{}.energy_factor);
   EXPECT_EQ(scene.source, scenes_dir / "oscillator.json");
 }
@@ -244,7 +245,7 @@ TEST_F(SceneFiles, EveryForceTermAndSettingIsRead) {
                "viscous_drag": {"coefficient": 0.1},
                "gravitation": {"softening": 0.01},
                "constant": [{"particle": 1, "force": [4, 5, 6]}]},
-    "solver": {"tolerance": 1e-8, "max_iterations": 50},
+    "solver": {"method": "direct-ldlt", "tolerance": 1e-8, "max_iterations": 50},
     "guard": {"enabled": false, "max_coordinate": 100, "energy_factor": 0}})"));
   EXPECT_EQ(scene.name, "full");
   EXPECT_EQ(scene.settings.integrator, Integrator::implicit_euler);
@@ -259,6 +260,7 @@ TEST_F(SceneFiles, EveryForceTermAndSettingIsRead) {
   EXPECT_EQ(scene.model.constant_forces[0].force, Eigen::Vector3d(4, 5, 6));
   EXPECT_EQ(scene.settings.solver.tolerance, 1e-8);
   EXPECT_EQ(scene.settings.solver.max_iterations, 50);
+  EXPECT_EQ(scene.settings.solver.method, ressort::LinearSolver::direct_ldlt);
   EXPECT_FALSE(scene.settings.guard.enabled);
   EXPECT_EQ(scene.settings.guard.max_coordinate, 100.0);
   EXPECT_EQ(scene.settings.guard.energy_factor, 0.0);

@@ -74,6 +74,23 @@ TEST_F(RunCommand, DefaultOutputDirectoryIsOutSceneStem) {
   EXPECT_TRUE(fs::exists(work() / "out" / "oscillator" / "energy.csv"));
 }
 
+// --threads splits the spring pass of a body of at least 4,096 springs (the 64×64 cloth of
+// cloth_fold.json has 35,594: 2 threads) and changes nothing in the outputs but the time
+// (engine/README.md §16).
+TEST_F(RunCommand, ThreadsDoNotChangeTheTrajectory) {
+  const std::string scene = quote((fs::path(scenes_dir) / "cloth_fold.json").string());
+  for (const char* threads : {"1", "2"}) {
+    const Result r = run(scene + " --duration 0.004 --threads " + threads + " --out t" + threads);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  for (const char* file : {"trajectory.csv", "energy.csv"}) {
+    const std::string one = read_text(work() / "t1" / file);
+    EXPECT_FALSE(one.empty()) << file;
+    EXPECT_EQ(one, read_text(work() / "t2" / file)) << file;
+  }
+  EXPECT_EQ(run(scene + " --threads 0").exit_code, 2);
+}
+
 TEST_F(RunCommand, EveryShippedSceneRuns) {
   // The scenes of bodies that collide run their first 50 ms here (their contacts start within
   // it); in full they take from seconds to minutes of stepping (a 64×64 self-colliding cloth

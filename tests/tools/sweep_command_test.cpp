@@ -91,10 +91,11 @@ TEST_F(RunCommand, SweepOrdersOnTheOscillatorMatchTheory) {
     }
     EXPECT_EQ(steps, std::lround(2.0 / dt)) << lines[k];
     // Force evaluations per step: 4 for rk4, 2 for the RK2 pair, 1 for the others (+1 for the
-    // first step of the multistep schemes).
+    // first step of every explicit scheme: the accepted state's a(x, v) is reused, engine/README.md
+    // §16).
     const long evals = std::stol(f[4]);
     const long per_step = f[1] == "rk4" ? 4 : (f[1] == "midpoint" || f[1] == "heun") ? 2 : 1;
-    const bool multistep = f[1] == "stormer-verlet" || f[1] == "leapfrog";
+    const bool multistep = f[1] != "implicit-euler";
     EXPECT_EQ(evals, per_step * steps + (multistep ? 1 : 0)) << lines[k];
     if (f[9] == "ok (round-off)") ++roundoff;
     EXPECT_GT(std::stod(f[5]), 0.0) << lines[k];

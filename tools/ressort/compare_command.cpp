@@ -17,6 +17,7 @@
 #include "ressort/scene/scene_world.hpp"
 #include "run_command.hpp"
 #include "study_outputs.hpp"
+#include "threads_option.hpp"
 
 namespace ressort::cli {
 
@@ -56,6 +57,8 @@ CLI::App* add_compare_command(CLI::App& app, CompareOptions& options) {
          "Override a scene value: JSON pointer = JSON value, e.g. /springs/0/stiffness=400")
       ->type_name("POINTER=VALUE")
       ->allow_extra_args(false);
+  add_threads_option(*cmd, options.threads,
+                     "1 (the time per step is compared with Bullet's, single-threaded)");
   cmd->add_option("--out", options.out, "Output directory (default: out/<scene stem>)")
       ->type_name("DIR");
   cmd->add_option("--repeats", options.repeats, "Timing repeats per run; the median is reported")
@@ -80,6 +83,7 @@ int compare_command(const CompareOptions& options) {
   std::optional<scene::Scene> scene;
   try {
     scene = scene::load_scene(options.scene, overrides);
+    scene->settings.threads = engine_threads(options.threads);
   } catch (const scene::SceneError& e) {
     return error(exit_bad_input, e.what());
   }

@@ -24,6 +24,7 @@ struct CompareOptions {
   std::string dt;                 ///< --dt: step of every run, s (sugar for --set /dt=H)
   std::vector<std::string> sets;  ///< --set POINTER=VALUE scene overrides, in order
   std::string out;                ///< --out: output directory, default out/<scene stem>
+  int threads = 1;                ///< --threads: force-pass threads of ressort's runs
   int repeats = 3;                ///< --repeats: timing repeats per run (median reported)
 };
 

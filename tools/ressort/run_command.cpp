@@ -19,6 +19,7 @@
 #include "ressort/scene/scene_world.hpp"
 #include "ressort/stability.hpp"
 #include "ressort/world.hpp"
+#include "threads_option.hpp"
 
 namespace ressort::cli {
 
@@ -262,6 +263,8 @@ void warn_if_unstable(const scene::Scene& scene, const World& world) {
   const WorldSettings& s = world.settings();
   if (scene.model.springs.empty() && !scene.model.gravitation) return;
   const double omega = scene::scene_omega_max(scene, world);
+  // One power iteration says whether dt is stable; the limit's search runs only when it is not.
+  if (damped_step_is_stable(scene.model, scene.initial.x, s.integrator, omega, s.dt)) return;
   const std::optional<double> limit =
       damped_stable_step(scene.model, scene.initial.x, s.integrator, omega);
   if (!limit || std::isinf(*limit) || s.dt <= *limit) return;
@@ -289,6 +292,7 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& options) {
          "Override a scene value: JSON pointer = JSON value, e.g. /springs/0/stiffness=400")
       ->type_name("POINTER=VALUE")
       ->allow_extra_args(false);
+  add_threads_option(*run, options.threads, "every hardware thread");
   run->add_option("--out", options.out, "Output directory (default: out/<scene stem>)")
       ->type_name("DIR");
   run->add_flag("--list-integrators", options.list_integrators,
@@ -340,6 +344,7 @@ int run_command(const RunOptions& options) {
   std::optional<scene::Scene> scene;
   try {
     scene = scene::load_scene(options.scene, run_overrides(options));
+    scene->settings.threads = engine_threads(options.threads);
   } catch (const scene::SceneError& e) {
     return error(exit_bad_input, e.what());
   }

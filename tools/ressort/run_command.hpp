@@ -35,6 +35,7 @@ struct RunOptions {
   std::string frame_rate;          ///< --frame-rate: sugar for --set /frame_rate=F (1/s)
   std::vector<std::string> sets;   ///< --set POINTER=VALUE, in order
   std::string out;                 ///< --out: output directory, default out/<scene stem>
+  int threads = 0;                 ///< --threads: force-pass threads per body (0: all)
   bool list_integrators = false;   ///< --list-integrators: print the names and exit
   bool until_equilibrium = false;  ///< --until-equilibrium: stop once the network is at rest
   double tolerance = 1e-3;         ///< --tolerance: equilibrium tolerance (dimensionless, > 0)

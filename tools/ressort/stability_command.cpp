@@ -20,6 +20,7 @@
 #include "ressort/compare/stability_study.hpp"
 #include "ressort/scene/scene_loader.hpp"
 #include "run_command.hpp"
+#include "threads_option.hpp"
 
 namespace ressort::cli {
 
@@ -114,6 +115,7 @@ CLI::App* add_stability_command(CLI::App& app, StabilityOptions& options) {
   cmd->add_option("--set", options.sets, "Override a scene value, as for ressort run")
       ->type_name("POINTER=VALUE")
       ->allow_extra_args(false);
+  add_threads_option(*cmd, options.threads, "every hardware thread");
   cmd->add_option("--out", options.out, "Output directory (default: out/<scene stem>_stability)")
       ->type_name("DIR");
   return cmd;
@@ -124,6 +126,7 @@ int stability_command(const StabilityOptions& options) {
   std::vector<Integrator> integrators;
   try {
     scene = scene::load_scene(options.scene, options.sets);
+    scene->settings.threads = engine_threads(options.threads);
     integrators = parse_integrator_list(options.integrators);
   } catch (const std::exception& e) {
     std::cerr << "ressort: error: " << e.what() << '\n';

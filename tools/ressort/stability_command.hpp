@@ -17,6 +17,7 @@ struct StabilityOptions {
   std::string scene;        ///< the scene file
   std::string integrators;  ///< --integrators LIST (default: all)
   std::string out;          ///< --out DIR (default: out/<scene stem>_stability)
+  int threads = 0;          ///< --threads: force-pass threads per body (0: all)
   int periods = 100;        ///< --periods: a trial lasts this many periods of the fastest mode
   std::vector<std::string> sets;  ///< --set POINTER=VALUE overrides, as for `ressort run`
 };

@@ -2,6 +2,8 @@
 /// \file
 /// Mechanical energy of a network, every term in joules.
 
+#include <optional>
+
 #include "ressort/model.hpp"
 #include "ressort/state.hpp"
 
@@ -23,5 +25,11 @@ struct Energy {
 
 /// The energy of `state` under `model`'s conservative forces (damping has no potential).
 Energy compute_energy(const Model& model, const State& state);
+
+/// The terms of `e` that are not sums over the particles (gravitation, elastic, external), for a
+/// caller that summed the kinetic and gravity terms in its own pass; `elastic`, J, when the
+/// springs' energy at state.x is already known (the step's force pass), else computed here.
+void complete_energy(const Model& model, const State& state, Energy& e,
+                     std::optional<double> elastic = std::nullopt);
 
 }  // namespace ressort

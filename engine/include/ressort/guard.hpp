@@ -57,8 +57,11 @@ class BlowUpGuard {
   BlowUpGuard(const Model& model, const State& reference, const GuardSettings& settings,
               double extra_load = 0.0);
 
-  /// Verdict on `state` (the result of a step): non-finite, then out of bounds, then energy.
-  GuardVerdict check(const Model& model, const State& state) const;
+  /// Verdict on `state` (the result of a step): non-finite, then out of bounds, then energy, in
+  /// one pass over the particles. `elastic`: the springs' energy at state.x, J, when the step's
+  /// force pass already computed it (World does); otherwise a pass over the springs adds it.
+  GuardVerdict check(const Model& model, const State& state,
+                     std::optional<double> elastic = std::nullopt) const;
   /// Makes `state` the new energy reference (after an input that did work on the network).
   void rebase(const Model& model, const State& state, double extra_load = 0.0);
 

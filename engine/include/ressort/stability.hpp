@@ -39,4 +39,10 @@ std::optional<double> stable_step(Integrator integrator, double omega);
 std::optional<double> damped_stable_step(const Model& model, const Eigen::Matrix3Xd& x,
                                          Integrator integrator, double omega_max);
 
+/// Whether the step h is stable by the same test as damped_stable_step (h ≤ its result, up to
+/// the search's 0.5%), from one power iteration instead of a bisection's ten or so: what a
+/// warning needs before it knows the limit.
+bool damped_step_is_stable(const Model& model, const Eigen::Matrix3Xd& x, Integrator integrator,
+                           double omega_max, double h);
+
 }  // namespace ressort

@@ -242,8 +242,9 @@ class World {
   /// for the Euler schemes, Störmer–Verlet, leapfrog and Taylor-2 (which adds one Jacobian
   /// product), 2 for midpoint and Heun, 4 for rk4, 1 for implicit Euler (its Jacobian assembly
   /// and CG iterations, contact re-solves included, are counted in solver_stats()).
-  /// Störmer–Verlet and leapfrog reuse the last step's a(x), so they pay one more after each
-  /// restart. Diagnostics (residual(), contact_forces()) are not counted.
+  /// The explicit schemes reuse an evaluation of the last step (Störmer–Verlet and leapfrog
+  /// their a(x), the others the accepted state's a(x, v), engine/README.md §16), so they pay one
+  /// more after each restart. Diagnostics (residual(), contact_forces()) are not counted.
   std::int64_t force_evaluations() const;
 
  private:

@@ -22,8 +22,21 @@ enum class ImplicitLinearization {
   predicted_position,
 };
 
-/// Settings of the conjugate-gradient solve inside implicit Euler.
+/// How implicit Euler solves its linear system each step (engine/README.md §16, measured there).
+enum class LinearSolver {
+  /// Conjugate gradients with a Jacobi (diagonal) preconditioner, warm-started from the last Δv.
+  cg_jacobi,
+  /// Conjugate gradients with an incomplete Cholesky preconditioner (Eigen's IncompleteCholesky,
+  /// AMD ordering), refactored every step, warm-started.
+  cg_incomplete_cholesky,
+  /// Sparse direct LDLᵀ (Eigen's SimplicialLDLT): the ordering and symbolic analysis done once
+  /// per body, the numeric factorization every step; exact to round-off, no iteration count.
+  direct_ldlt,
+};
+
+/// Settings of the linear solve inside implicit Euler.
 struct SolverSettings {
+  LinearSolver method = LinearSolver::cg_jacobi;  ///< how the system is solved
   double tolerance = 1e-10;   ///< relative residual |A Δv − b| / |b| at which CG stops (> 0)
   int max_iterations = 1000;  ///< CG iteration cap per step (≥ 1)
   /// where the step linearizes the forces (default: Baraff–Witkin, at x)
@@ -48,6 +61,9 @@ struct WorldSettings {
   SolverSettings solver;  ///< implicit Euler only
   GuardSettings guard;    ///< checks after each step
   BlowUpPolicy policy = BlowUpPolicy::refuse;  ///< what a refused step does
+  /// Threads a body's force pass may use (≥ 1). Results are bit-identical for every count
+  /// (engine/README.md §16); only bodies of many springs are split.
+  int threads = 1;
 };
 
 }  // namespace ressort

@@ -12,16 +12,6 @@ Eigen::Matrix3d spring_stiffness_block(const SpringFrame& f, const Spring& s) {
   return s.stiffness * (uu + geometric * (Eigen::Matrix3d::Identity() - uu));
 }
 
-void add_spring_forces(std::span<const Spring> springs, const Eigen::Matrix3Xd& x,
-                       const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& F) {
-  for (const Spring& s : springs) {
-    const SpringFrame f = spring_frame(x.col(s.i), x.col(s.j), s.rest_length);
-    const Eigen::Vector3d fi = spring_force(f, v.col(s.i), v.col(s.j), s);
-    F.col(s.i) += fi;
-    F.col(s.j) -= fi;
-  }
-}
-
 void add_spring_jacobian_product(std::span<const Spring> springs, const Eigen::Matrix3Xd& x,
                                  const Eigen::Matrix3Xd& v, const Eigen::Matrix3Xd& dx,
                                  const Eigen::Matrix3Xd& dv, Eigen::Matrix3Xd& out) {

@@ -71,10 +71,6 @@ inline Eigen::Matrix3d spring_damping_block(const SpringFrame& f, const Spring& 
   return s.damping * f.u * f.u.transpose();
 }
 
-/// F += spring forces for every spring. x, v, F are 3×N.
-void add_spring_forces(std::span<const Spring> springs, const Eigen::Matrix3Xd& x,
-                       const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& F);
-
 /// out += (∂F/∂x) dx + (∂F/∂v) dv for every spring, exact Jacobian (Taylor-2's ȧ).
 void add_spring_jacobian_product(std::span<const Spring> springs, const Eigen::Matrix3Xd& x,
                                  const Eigen::Matrix3Xd& v, const Eigen::Matrix3Xd& dx,

@@ -5,7 +5,7 @@ namespace ressort {
 // Heun's method (explicit trapezoidal Runge–Kutta, order 2):
 //   S̃ = S + h f(S);   S(t+h) = S + h/2 [f(S) + f(S̃)],   S = [x, v], f(S) = [v, a(x, v)].
 void heun_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h) {
-  dyn.acceleration(in.x, in.v, buf.a);
+  if (!buf.has_start(dyn)) dyn.acceleration(in.x, in.v, buf.a);
   buf.xs = in.x + h * in.v;
   buf.vs = in.v + h * buf.a;
   dyn.acceleration(buf.xs, buf.vs, buf.b);

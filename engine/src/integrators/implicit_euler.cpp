@@ -19,28 +19,56 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
   }
   const int nf = static_cast<int>(free_.size());
 
-  // Sparsity pattern: explicit zeros in every block that any step may write.
-  std::vector<Eigen::Triplet<double>> pattern;
-  auto add_pattern_block = [&](int bi, int bj) {
-    for (int q = 0; q < 3; ++q)
-      for (int p = 0; p < 3; ++p) pattern.emplace_back(3 * bi + p, 3 * bj + q, 0.0);
-  };
-  auto add_pattern_pair = [&](int i, int j) {
-    const int ri = reduced_[static_cast<std::size_t>(i)],
-              rj = reduced_[static_cast<std::size_t>(j)];
-    if (ri >= 0 && rj >= 0) {
-      add_pattern_block(ri, rj);
-      add_pattern_block(rj, ri);
+  // Sparsity pattern: explicit zeros in every block that any step may write — the diagonal block
+  // of each free particle and the blocks of each coupled pair of free particles. Built column by
+  // column into reserved space (no triplet list, no transposed copy: at 256² the triplets alone
+  // took 85 MB, engine/README.md §16); the block columns' neighbours sorted and unique.
+  std::vector<int> first(static_cast<std::size_t>(nf) + 1, 0), neighbours;
+  auto for_each_pair = [&](auto&& f) {
+    for (const Spring& s : model.springs) f(s.i, s.j);
+    if (model.gravitation) {
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) f(i, j);
     }
   };
-  for (int r = 0; r < nf; ++r) add_pattern_block(r, r);
-  for (const Spring& s : model.springs) add_pattern_pair(s.i, s.j);
-  if (model.gravitation) {
-    for (int i = 0; i < n; ++i)
-      for (int j = i + 1; j < n; ++j) add_pattern_pair(i, j);
+  auto reduced = [&](int i) { return reduced_[static_cast<std::size_t>(i)]; };
+  for_each_pair([&](int i, int j) {
+    if (reduced(i) < 0 || reduced(j) < 0) return;
+    ++first[static_cast<std::size_t>(reduced(i)) + 1];
+    ++first[static_cast<std::size_t>(reduced(j)) + 1];
+  });
+  for (int r = 0; r < nf; ++r) {
+    ++first[static_cast<std::size_t>(r) + 1];  // the diagonal block
+    first[static_cast<std::size_t>(r) + 1] += first[static_cast<std::size_t>(r)];
+  }
+  neighbours.resize(static_cast<std::size_t>(first.back()));
+  std::vector<int> fill(first.begin(), first.end() - 1);
+  for (int r = 0; r < nf; ++r)
+    neighbours[static_cast<std::size_t>(fill[static_cast<std::size_t>(r)]++)] = r;
+  for_each_pair([&](int i, int j) {
+    const int ri = reduced(i), rj = reduced(j);
+    if (ri < 0 || rj < 0) return;
+    neighbours[static_cast<std::size_t>(fill[static_cast<std::size_t>(ri)]++)] = rj;
+    neighbours[static_cast<std::size_t>(fill[static_cast<std::size_t>(rj)]++)] = ri;
+  });
+  Eigen::VectorXi per_column(3 * nf);
+  std::vector<int> unique_end(static_cast<std::size_t>(nf));
+  for (int r = 0; r < nf; ++r) {
+    auto begin = neighbours.begin() + first[static_cast<std::size_t>(r)];
+    auto end = neighbours.begin() + first[static_cast<std::size_t>(r) + 1];
+    std::sort(begin, end);
+    end = std::unique(begin, end);
+    unique_end[static_cast<std::size_t>(r)] = static_cast<int>(end - neighbours.begin());
+    per_column.segment<3>(3 * r).setConstant(3 * static_cast<int>(end - begin));
   }
   A_.resize(3 * nf, 3 * nf);
-  A_.setFromTriplets(pattern.begin(), pattern.end());
+  A_.reserve(per_column);
+  for (int r = 0; r < nf; ++r)
+    for (int q = 0; q < 3; ++q)
+      for (int k = first[static_cast<std::size_t>(r)]; k < unique_end[static_cast<std::size_t>(r)];
+           ++k)
+        for (int p = 0; p < 3; ++p)
+          A_.insert(3 * neighbours[static_cast<std::size_t>(k)] + p, 3 * r + q) = 0.0;
   A_.makeCompressed();
 
   // Offsets of every block, so assembly writes values without searching.
@@ -63,15 +91,38 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
 
 void ImplicitEuler::solve(const Eigen::VectorXd& rhs, const SolverSettings& settings,
                           SolverStats& stats) {
-  cg_.setTolerance(settings.tolerance);
-  cg_.setMaxIterations(settings.max_iterations);
-  cg_.compute(A_);
-  dv_ = cg_.solveWithGuess(rhs, dv_);  // warm start: Δv changes slowly between steps
-  stats.last_iterations = static_cast<int>(cg_.iterations());
-  stats.last_error = cg_.error();
-  stats.total_iterations += cg_.iterations();
   ++stats.solves;
-  if (cg_.info() != Eigen::Success) ++stats.unconverged;
+  auto iterate = [&](auto& cg) {
+    cg.setTolerance(settings.tolerance);
+    cg.setMaxIterations(settings.max_iterations);
+    cg.compute(A_);
+    dv_ = cg.solveWithGuess(rhs, dv_);  // warm start: Δv changes slowly between steps
+    stats.last_iterations = static_cast<int>(cg.iterations());
+    stats.last_error = cg.error();
+    stats.total_iterations += cg.iterations();
+    if (cg.info() != Eigen::Success) ++stats.unconverged;
+  };
+  switch (settings.method) {
+    case LinearSolver::cg_jacobi:
+      iterate(cg_);
+      return;
+    case LinearSolver::cg_incomplete_cholesky:
+      iterate(cg_ic_);
+      return;
+    case LinearSolver::direct_ldlt: {
+      // The pattern never changes (resolve_with_fixed rewrites values only): order once.
+      if (!analyzed_) ldlt_.analyzePattern(A_);
+      analyzed_ = true;
+      ldlt_.factorize(A_);
+      dv_ = ldlt_.solve(rhs);
+      const double b = rhs.norm();
+      stats.last_iterations = 0;
+      stats.last_error = b > 0.0 ? (A_ * dv_ - rhs).norm() / b : 0.0;
+      if (ldlt_.info() != Eigen::Success || !(stats.last_error <= settings.tolerance))
+        ++stats.unconverged;
+      return;
+    }
+  }
 }
 
 void ImplicitEuler::resolve_with_fixed(const std::vector<char>& fixed, const State& in, State& out,

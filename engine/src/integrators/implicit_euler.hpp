@@ -9,6 +9,7 @@
 // only rewrites the values in place through precomputed offsets.
 
 #include <Eigen/IterativeLinearSolvers>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <vector>
 
@@ -65,9 +66,14 @@ class ImplicitEuler {
   std::vector<Coupling> spring_couplings_;
   std::vector<Coupling> gravitation_couplings_;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
-  Eigen::Matrix3Xd force_, kv_;                   // F and (∂F/∂x) v, 3×N
-  Eigen::Matrix3Xd q_;                            // predicted x + h v (Bullet's variant), 3×N
-  Eigen::VectorXd rhs_, dv_;                      // reduced 3·n_free vectors
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower,
+                           Eigen::IncompleteCholesky<double, Eigen::Lower>>
+      cg_ic_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;
+  bool analyzed_ = false;        // ldlt_'s ordering and symbolic factorization of A_'s pattern
+  Eigen::Matrix3Xd force_, kv_;  // F and (∂F/∂x) v, 3×N
+  Eigen::Matrix3Xd q_;           // predicted x + h v (Bullet's variant), 3×N
+  Eigen::VectorXd rhs_, dv_;     // reduced 3·n_free vectors
   Eigen::VectorXd prescribed_, constrained_rhs_;  // for resolve_with_fixed
   std::vector<char> fixed_dof_;                   // per reduced degree of freedom
   void solve(const Eigen::VectorXd& rhs, const SolverSettings& settings, SolverStats& stats);

@@ -4,6 +4,7 @@
 // here allocates: every temporary lives in Buffers, sized once per world.
 
 #include <Eigen/Core>
+#include <cstdint>
 
 #include "dynamics.hpp"
 #include "ressort/state.hpp"
@@ -21,6 +22,19 @@ struct Buffers {
   Eigen::Matrix3Xd history;
   Eigen::Matrix3Xd next_a;
   bool history_valid = false;
+  // First same as last (engine/README.md §16): after an accepted step `a` holds a(x, v) of the
+  // new state, evaluated by the world's last force pass of the step (with the guard's elastic
+  // energy); the schemes that start from a(x, v) reuse it while the dynamics' generation is the
+  // same (no input changed the forces since).
+  bool start_valid = false;
+  std::uint64_t start_generation = 0;
+  bool has_start(const Dynamics& dyn) const {
+    return start_valid && start_generation == dyn.generation();
+  }
+  // Störmer–Verlet and leapfrog: the springs' energy at out.x from their end-of-step evaluation,
+  // J, computed when want_elastic (the guard's energy check is on).
+  bool want_elastic = false;
+  double elastic = 0.0;
 };
 
 void explicit_euler_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);

@@ -21,7 +21,7 @@ void leapfrog_step(const Dynamics& dyn, Buffers& buf, const State& in, State& ou
   }
   out.x = in.x + h * v_half;
   buf.vs = v_half + (0.5 * h) * buf.next_a;
-  dyn.acceleration(out.x, buf.vs, buf.next_a);
+  dyn.acceleration(out.x, buf.vs, buf.next_a, buf.want_elastic ? &buf.elastic : nullptr);
   out.v = v_half + (0.5 * h) * buf.next_a;
 }
 

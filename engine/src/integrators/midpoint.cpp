@@ -5,7 +5,7 @@ namespace ressort {
 // Explicit midpoint (Runge–Kutta order 2, course: "Runge-Kutta"):
 //   S_mid = S + h/2 f(S);   S(t+h) = S + h f(S_mid),   with S = [x, v], f(S) = [v, a(x, v)].
 void midpoint_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h) {
-  dyn.acceleration(in.x, in.v, buf.a);
+  if (!buf.has_start(dyn)) dyn.acceleration(in.x, in.v, buf.a);
   buf.xs = in.x + (0.5 * h) * in.v;
   buf.vs = in.v + (0.5 * h) * buf.a;
   dyn.acceleration(buf.xs, buf.vs, buf.b);

@@ -13,7 +13,7 @@ namespace ressort {
 void rk4_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h) {
   const double h2 = 0.5 * h;
   // Stage 1.
-  dyn.acceleration(in.x, in.v, buf.a);
+  if (!buf.has_start(dyn)) dyn.acceleration(in.x, in.v, buf.a);
   // Stage 2: out.x/out.v accumulate the weighted slopes as we go.
   buf.vs = in.v + h2 * buf.a;
   buf.xs = in.x + h2 * in.v;

@@ -7,7 +7,7 @@ namespace ressort {
 // Symplectic: on the oscillator it conserves ω²x² − hω²xv + v² (engine/README.md §4).
 void semi_implicit_euler_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out,
                               double h) {
-  dyn.acceleration(in.x, in.v, buf.a);
+  if (!buf.has_start(dyn)) dyn.acceleration(in.x, in.v, buf.a);
   out.v = in.v + h * buf.a;
   out.x = in.x + h * out.v;
 }

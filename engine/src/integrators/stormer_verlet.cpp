@@ -21,7 +21,7 @@ void stormer_verlet_step(const Dynamics& dyn, Buffers& buf, const State& in, Sta
   delta += (h * h) * buf.next_a;  // buf.next_a holds a(t)
   out.x = in.x + delta;
   buf.vs = delta / h + (0.5 * h) * buf.next_a;
-  dyn.acceleration(out.x, buf.vs, buf.next_a);
+  dyn.acceleration(out.x, buf.vs, buf.next_a, buf.want_elastic ? &buf.elastic : nullptr);
   out.v = delta / h + (0.5 * h) * buf.next_a;
 }
 

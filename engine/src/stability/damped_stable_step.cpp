@@ -88,6 +88,13 @@ class StepMapSearch {
       s.x /= norm;
       s.v /= norm;
       s.a /= norm;
+      if (!carries_acceleration()) {
+        // The norm's a(x, v) is the next step's first stage: the map is linear, so a(x/n, v/n)
+        // = a(x, v)/n, up to rounding that does not move the growth rate.
+        work_.a1.swap(accel_);
+        work_.a1 /= norm;
+        work_.a1_valid = true;
+      }
       if (k >= 2 * quarter && k < 3 * quarter) first += log_norm;
       if (k >= 3 * quarter) second += log_norm;
     }
@@ -121,6 +128,16 @@ class StepMapSearch {
 };
 
 }  // namespace
+
+bool damped_step_is_stable(const Model& model, const Eigen::Matrix3Xd& x, Integrator integrator,
+                           double omega_max, double h) {
+  if (integrator == Integrator::implicit_euler) return true;
+  const std::optional<double> undamped = stable_step(integrator, omega_max);
+  if (!(omega_max > 0.0)) return !undamped || h <= *undamped;
+  StepMapSearch search(model, x, integrator, omega_max);
+  if (!search.damped()) return undamped && h <= *undamped;
+  return search.stable(h);
+}
 
 std::optional<double> damped_stable_step(const Model& model, const Eigen::Matrix3Xd& x,
                                          Integrator integrator, double omega_max) {

@@ -20,6 +20,9 @@ struct LinearState {
 /// Scratch space of linear_step, sized on first use.
 struct LinearWork {
   Eigen::Matrix3Xd a1, a2, a3, a4, x2, v2, x3, v3, x4, v4;
+  /// a1 already holds the acceleration at s (the caller's, e.g. from its norm): the schemes
+  /// that start from a(x, v) skip that evaluation; cleared by linear_step.
+  bool a1_valid = false;
 };
 
 /// s ← Φ(h) s for `integrator` (an explicit one; not implicit Euler). For leapfrog and

@@ -213,7 +213,22 @@ void read_colliders(const JsonNode& root, Scene& scene, std::string_view file) {
 void read_settings(const JsonNode& root, WorldSettings& settings) {
   constexpr std::int64_t kAny = 1LL << 40;  // the range is check_settings'
   if (const auto solver = root.optional_member("solver")) {
-    solver->expect_object({"tolerance", "max_iterations"}, "implicit-euler's CG settings");
+    solver->expect_object({"method", "tolerance", "max_iterations"},
+                          "implicit-euler's linear solve settings");
+    if (const auto method = solver->optional_member("method")) {
+      constexpr std::string_view fix =
+          "\"cg-jacobi\" (default), \"cg-incomplete-cholesky\" or \"direct-ldlt\"";
+      const std::string m = method->string(fix);
+      if (m == "cg-jacobi") {
+        settings.solver.method = LinearSolver::cg_jacobi;
+      } else if (m == "cg-incomplete-cholesky") {
+        settings.solver.method = LinearSolver::cg_incomplete_cholesky;
+      } else if (m == "direct-ldlt") {
+        settings.solver.method = LinearSolver::direct_ldlt;
+      } else {
+        method->fail("unknown solver method", fix);
+      }
+    }
     if (const auto tolerance = solver->optional_member("tolerance")) {
       settings.solver.tolerance =
           tolerance->number("CG relative residual tolerance, > 0, e.g. 1e-10");

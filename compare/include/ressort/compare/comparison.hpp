@@ -59,6 +59,7 @@ struct Comparison {
   /// The scene's body names when its bodies collide (each run's intersections and
   /// final_heights are filled then); empty otherwise.
   std::vector<std::string> colliding_bodies;
+  int threads = 1;             ///< force-pass threads of ressort's runs (WorldSettings::threads)
   int repeats = 0;             ///< timing repeats asked for (ComparisonOptions::repeats)
   double timing_budget = 0.0;  ///< s (ComparisonOptions::timing_budget)
 };

@@ -1,0 +1,141 @@
+// The cost of one step against this machine's limit (engine/README.md §16): the
+// hanging cloth of n×n particles (1 m, 1 kg, pinned at its two top corners, structural and both
+// shear springs, k = 1000 N/m, c = 0.05 N·s/m, gravity) stepped by semi-implicit Euler with the
+// guard on and off, beside a minimal hand-written loop of the same physics on flat arrays (springs
+// then the Euler update; no guard, no pins test, no contacts) — the floor a general engine can
+// approach. Implicit Euler at h = 1/240 s with its CG iterations.
+// Run: build/bin/step_cost_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only
+//      (add --benchmark_filter=threads for the thread counts)
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "networks.hpp"
+
+namespace {
+
+using namespace ressort;
+
+World hanging_cloth(int n, Integrator integrator, double dt, bool guard, int threads = 1,
+                    LinearSolver method = LinearSolver::cg_jacobi) {
+  Model model;
+  State state;
+  state.x = test::add_cloth_grid(model, n, 1.0, 0.0, 1.0, 1000.0, 0.05, /*bending=*/false);
+  // Hung in the xy plane: rows go down from y = 0.
+  for (int i = 0; i < n * n; ++i) std::swap(state.x(1, i), state.x(2, i));
+  state.x.row(1) = -state.x.row(1).array() - 0.5;
+  state.v = Eigen::Matrix3Xd::Zero(3, n * n);
+  model.pinned.assign(static_cast<std::size_t>(n * n), false);
+  model.pinned[0] = model.pinned[static_cast<std::size_t>(n - 1)] = true;
+  model.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
+  WorldSettings settings;
+  settings.integrator = integrator;
+  settings.dt = dt;
+  settings.guard.enabled = guard;
+  settings.threads = threads;
+  settings.solver.method = method;
+  return World(std::move(model), std::move(state), settings);
+}
+
+void per_spring(benchmark::State& st, double springs) {
+  st.counters["per_spring"] = benchmark::Counter(
+      springs, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  st.counters["springs"] = springs;
+}
+
+// Semi-implicit Euler at h = 2e-5 s (stable at every size: the damped limit is 5e-5 s at 256²).
+void BM_SemiImplicit(benchmark::State& st) {
+  World world = hanging_cloth(static_cast<int>(st.range(0)), Integrator::semi_implicit_euler,
+                              2e-5, st.range(1) != 0, static_cast<int>(st.range(2)));
+  for (auto _ : st)
+    if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
+  per_spring(st, static_cast<double>(world.model().springs.size()));
+}
+
+// The same physics, hand-written: flat arrays of endpoints and constants, one reciprocal square
+// root per spring, then v += h a, x += h v over the free particles.
+void BM_HandLoop(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  Model model;
+  Eigen::Matrix3Xd x = test::add_cloth_grid(model, n, 1.0, 0.0, 1.0, 1000.0, 0.05, false);
+  const std::size_t S = model.springs.size(), N = static_cast<std::size_t>(n * n);
+  std::vector<int> si(S), sj(S);
+  std::vector<double> k(S), c(S), L0(S), px(3 * N), pv(3 * N, 0.0), f(3 * N), inv_m(N);
+  for (std::size_t s = 0; s < S; ++s) {
+    si[s] = model.springs[s].i;
+    sj[s] = model.springs[s].j;
+    k[s] = model.springs[s].stiffness;
+    c[s] = model.springs[s].damping;
+    L0[s] = model.springs[s].rest_length;
+  }
+  for (std::size_t p = 0; p < N; ++p) {
+    for (int r = 0; r < 3; ++r) px[3 * p + static_cast<std::size_t>(r)] = x(r, static_cast<int>(p));
+    inv_m[p] = 1.0 / model.mass[static_cast<int>(p)];
+  }
+  inv_m[0] = inv_m[static_cast<std::size_t>(n - 1)] = 0.0;
+  const double h = 2e-5, g = -9.81;
+  for (auto _ : st) {
+    for (std::size_t p = 0; p < N; ++p) {
+      const double m = model.mass[static_cast<int>(p)];
+      f[3 * p] = 0.0;
+      f[3 * p + 1] = m * g;
+      f[3 * p + 2] = 0.0;
+    }
+    for (std::size_t s = 0; s < S; ++s) {
+      const std::size_t a = 3 * static_cast<std::size_t>(si[s]),
+                        b = 3 * static_cast<std::size_t>(sj[s]);
+      const double dx = px[b] - px[a], dy = px[b + 1] - px[a + 1], dz = px[b + 2] - px[a + 2];
+      const double wx = pv[b] - pv[a], wy = pv[b + 1] - pv[a + 1], wz = pv[b + 2] - pv[a + 2];
+      const double inv = 1.0 / std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double l = (dx * dx + dy * dy + dz * dz) * inv;
+      const double mag = (k[s] * (l - L0[s]) + c[s] * (wx * dx + wy * dy + wz * dz) * inv) * inv;
+      f[a] += mag * dx;
+      f[a + 1] += mag * dy;
+      f[a + 2] += mag * dz;
+      f[b] -= mag * dx;
+      f[b + 1] -= mag * dy;
+      f[b + 2] -= mag * dz;
+    }
+    for (std::size_t p = 0; p < N; ++p)
+      for (std::size_t r = 0; r < 3; ++r) {
+        pv[3 * p + r] += h * inv_m[p] * f[3 * p + r];
+        px[3 * p + r] += h * pv[3 * p + r];
+      }
+    benchmark::DoNotOptimize(px.data());
+  }
+  per_spring(st, static_cast<double>(S));
+}
+
+// Implicit Euler at h = 1/240 s; solver 0: CG + Jacobi, 1: CG + incomplete Cholesky, 2: direct
+// LDLᵀ (SolverSettings::method).
+void BM_Implicit(benchmark::State& st) {
+  World world =
+      hanging_cloth(static_cast<int>(st.range(0)), Integrator::implicit_euler, 1.0 / 240.0, true,
+                    static_cast<int>(st.range(1)), static_cast<LinearSolver>(st.range(2)));
+  for (auto _ : st)
+    if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
+  const SolverStats& s = world.solver_stats();
+  if (s.solves > 0 && world.settings().solver.method != LinearSolver::direct_ldlt)
+    st.counters["cg_iterations"] =
+        static_cast<double>(s.total_iterations) / static_cast<double>(s.solves);
+}
+
+BENCHMARK(BM_SemiImplicit)
+    ->ArgNames({"n", "guard", "threads"})
+    ->ArgsProduct({{32, 64, 128, 256}, {1, 0}, {1}})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SemiImplicit)
+    ->Name("BM_SemiImplicit/threads")
+    ->ArgNames({"n", "guard", "threads"})
+    ->ArgsProduct({{64, 256}, {1}, {1, 2}})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HandLoop)->ArgName("n")->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Implicit)
+    ->ArgNames({"n", "threads", "solver"})
+    ->ArgsProduct({{32, 64, 128}, {1}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
