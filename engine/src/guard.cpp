@@ -76,7 +76,10 @@ GuardVerdict BlowUpGuard::check(const Model& model, const State& state,
   if (energy) {
     complete_energy(model, state, e, elastic);
     verdict.energy = e.total();
-    if (verdict.energy - reference_energy_ > (settings_.energy_factor - 1.0) * energy_scale_) {
+    // An energy that overflowed is refused whatever the factor (an infinite factor keeps only
+    // this): no output ever holds a non-finite number.
+    if (!std::isfinite(verdict.energy) ||
+        verdict.energy - reference_energy_ > (settings_.energy_factor - 1.0) * energy_scale_) {
       verdict.outcome = StepOutcome::energy_growth;
     }
   }

@@ -384,7 +384,7 @@ struct World::Impl {
       scale += b->guard.energy_scale();
     }
     const double factor = settings.guard.energy_factor;
-    if (factor > 0.0 && energy - reference <= (factor - 1.0) * scale) {
+    if (factor > 0.0 && std::isfinite(energy) && energy - reference <= (factor - 1.0) * scale) {
       for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
         Body* b = bodies[slot].body.get();
         if (b && b->collision.with_bodies && verdicts[slot].outcome == StepOutcome::energy_growth)

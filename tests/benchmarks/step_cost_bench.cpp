@@ -46,8 +46,8 @@ void per_spring(benchmark::State& st, double springs) {
 
 // Semi-implicit Euler at h = 2e-5 s (stable at every size: the damped limit is 5e-5 s at 256²).
 void BM_SemiImplicit(benchmark::State& st) {
-  World world = hanging_cloth(static_cast<int>(st.range(0)), Integrator::semi_implicit_euler,
-                              2e-5, st.range(1) != 0, static_cast<int>(st.range(2)));
+  World world = hanging_cloth(static_cast<int>(st.range(0)), Integrator::semi_implicit_euler, 2e-5,
+                              st.range(1) != 0, static_cast<int>(st.range(2)));
   for (auto _ : st)
     if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
   per_spring(st, static_cast<double>(world.model().springs.size()));
@@ -130,7 +130,13 @@ BENCHMARK(BM_SemiImplicit)
     ->ArgNames({"n", "guard", "threads"})
     ->ArgsProduct({{64, 256}, {1}, {1, 2}})
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_HandLoop)->ArgName("n")->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HandLoop)
+    ->ArgName("n")
+    ->Arg(32)
+    ->Arg(64)
+    ->Arg(128)
+    ->Arg(256)
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Implicit)
     ->ArgNames({"n", "threads", "solver"})
     ->ArgsProduct({{32, 64, 128}, {1}, {0, 1, 2}})

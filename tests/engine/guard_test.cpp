@@ -65,6 +65,30 @@ TEST(Guard, DisabledGuardChecksNothing) {
   EXPECT_GT(w.energy().total(), 1e50);
 }
 
+// An infinite energy factor keeps only the refusal of an energy that overflowed: explicit Euler on
+// the oscillator at h ω = 5 (|μ| = √26 per step) runs on while its energy grows, and is stopped
+// at the first step whose energy is no longer finite, with positions and velocities still finite
+// (the velocity squared overflows first: |v| passes 1.3e154 m/s). ressort run uses this when a
+// scene turns its guard off.
+TEST(Guard, InfiniteEnergyFactorRefusesOnlyAnOverflowedEnergy) {
+  const test::Oscillator osc;
+  World w = osc.world(Integrator::explicit_euler, 0.5);
+  WorldSettings s = w.settings();
+  s.guard.energy_factor = std::numeric_limits<double>::infinity();
+  s.guard.max_coordinate = std::numeric_limits<double>::max();
+  World unguarded(w.model(), w.state(), s);
+  StepStatus status;
+  int steps = 0;
+  for (; steps < 1000 && status.ok(); ++steps) status = unguarded.step();
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.outcome, StepOutcome::energy_growth);
+  // Energy ≈ ½ k x² ~ 26^n / 2 J reaches 1.8e308 near n = 2 · 308 / log10(26) ≈ 218 steps.
+  EXPECT_GT(steps, 200);
+  EXPECT_LT(steps, 240);
+  EXPECT_TRUE(std::isfinite(unguarded.energy().total()));
+  EXPECT_GT(unguarded.energy().total(), 1e300);
+}
+
 // Coincident particles joined by a spring of rest length 1 m (ℓ = 0, no direction) and a pair of
 // coincident gravitating particles: every integrator stays finite.
 TEST(Guard, ZeroLengthSpringAndCoincidentMassesStayFinite) {

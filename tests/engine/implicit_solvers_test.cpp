@@ -16,7 +16,8 @@ World cloth(LinearSolver method, bool floor) {
   model.pinned[0] = model.pinned[15] = true;
   model.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
   // A floor the sagging middle reaches: the constrained re-solve (§8.3) runs too.
-  if (floor) model.colliders.push_back(Collider{Plane{Eigen::Vector3d::UnitY(), 0.15}, {0.5, 0.4, 0.0}});
+  if (floor)
+    model.colliders.push_back(Collider{Plane{Eigen::Vector3d::UnitY(), 0.15}, {0.5, 0.4, 0.0}});
   WorldSettings settings;
   settings.integrator = Integrator::implicit_euler;
   settings.dt = 1.0 / 240.0;
@@ -39,10 +40,9 @@ TEST(ImplicitSolvers, EveryMethodGivesTheSameSteps) {
       ASSERT_TRUE(ic.step().ok());
       ASSERT_TRUE(direct.step().ok());
     }
-    EXPECT_GT((jacobi.state().x - cloth(LinearSolver::cg_jacobi, floor).state().x)
-                  .cwiseAbs()
-                  .maxCoeff(),
-              0.01);  // the cloth moved
+    EXPECT_GT(
+        (jacobi.state().x - cloth(LinearSolver::cg_jacobi, floor).state().x).cwiseAbs().maxCoeff(),
+        0.01);  // the cloth moved
     if (floor) {
       EXPECT_LT(jacobi.state().x.row(1).minCoeff(), 0.15 + 1e-9);  // and rests on it
     }

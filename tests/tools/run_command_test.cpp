@@ -91,6 +91,24 @@ TEST_F(RunCommand, ThreadsDoNotChangeTheTrajectory) {
   EXPECT_EQ(run(scene + " --threads 0").exit_code, 2);
 }
 
+// With the guard off a blow-up is not stopped by its energy-growth check, but a state whose
+// positions, velocities or energy are no longer finite is still refused: explicit Euler on the
+// oscillator at h ω = 5 overflows its energy within 400 steps, and the run ends with exit 3 and
+// files of finite numbers only (issue 17).
+TEST_F(RunCommand, NoNonFiniteNumberIsWrittenWithTheGuardOff) {
+  const Result r = run(quote((fs::path(scenes_dir) / "oscillator.json").string()) +
+                       " --set /guard/enabled=false --integrator explicit-euler --dt 0.5"
+                       " --duration 200 --out off");
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+  EXPECT_EQ(r.err.rfind("ressort: unstable at step ", 0), 0u) << r.err;
+  for (const char* file : {"trajectory.csv", "energy.csv", "bodies.csv"}) {
+    const std::string text = read_text(work() / "off" / file);
+    EXPECT_FALSE(text.empty()) << file;
+    for (const char* bad : {"nan", "inf"})
+      EXPECT_EQ(text.find(bad), std::string::npos) << file << ": " << bad;
+  }
+}
+
 TEST_F(RunCommand, EveryShippedSceneRuns) {
   // The scenes of bodies that collide run their first 50 ms here (their contacts start within
   // it); in full they take from seconds to minutes of stepping (a 64×64 self-colliding cloth

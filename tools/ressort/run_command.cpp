@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -345,6 +346,16 @@ int run_command(const RunOptions& options) {
   try {
     scene = scene::load_scene(options.scene, run_overrides(options));
     scene->settings.threads = engine_threads(options.threads);
+    // No non-finite number reaches an output, whatever the guard settings (README.md, "The
+    // command line"): with the scene's guard off, its bounds and energy-growth checks stay off
+    // but a state whose positions, velocities or energy are no longer finite is still refused,
+    // so the run stops there with exit 3.
+    if (!scene->settings.guard.enabled) {
+      GuardSettings& guard = scene->settings.guard;
+      guard.enabled = true;
+      guard.energy_factor = std::numeric_limits<double>::infinity();
+      guard.max_coordinate = std::numeric_limits<double>::max();
+    }
   } catch (const scene::SceneError& e) {
     return error(exit_bad_input, e.what());
   }

@@ -21,7 +21,8 @@ struct GuardSettings {
   /// start (or at the last input that did work, see World) and E_scale the larger of |E_ref| and
   /// the scene's energy scale Σ ½ m |v|² + elastic + |gravitation| + (Σ m |g| + Σ |F_load|) · D
   /// (D: bounding-box diagonal, at least 1 m) — so a scene whose energy is zero or negative is
-  /// still guarded. ≤ 0: off.
+  /// still guarded. ≤ 0: off. +∞: only an energy that is no longer finite (it overflowed) is
+  /// refused, as it is at every factor.
   double energy_factor = 10.0;
 };
 

@@ -93,8 +93,8 @@ void SpringPass::add(std::span<const Spring> springs, const Eigen::Matrix3Xd& x,
   const double* X = x.data();
   const double* V = v.data();
   if (threads_ == 1) {
-    const double e = elastic ? scatter<true>(springs, X, V, F.data())
-                             : scatter<false>(springs, X, V, F.data());
+    const double e =
+        elastic ? scatter<true>(springs, X, V, F.data()) : scatter<false>(springs, X, V, F.data());
     if (elastic) *elastic = e;
     return;
   }

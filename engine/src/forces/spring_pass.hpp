@@ -38,7 +38,7 @@ class SpringPass {
   int threads_ = 1;
   std::vector<int> first_;     // CSR: the incident springs of particle p are entries
   std::vector<int> incident_;  // first_[p] .. first_[p+1]: 2 s (p is s.i) or 2 s + 1 (p is s.j)
-  mutable Eigen::Matrix3Xd force_;          // per spring, on particle i, N
+  mutable Eigen::Matrix3Xd force_;            // per spring, on particle i, N
   mutable std::vector<double> block_energy_;  // J
 };
 
