@@ -4,18 +4,17 @@ namespace ressort::stability {
 
 void linear_step(Integrator integrator, const LinearNetwork& net, double h, LinearState& s,
                  LinearWork& w) {
-  struct Clear {  // a1 is the acceleration at the state before this step only
-    bool& flag;
-    ~Clear() { flag = false; }
-  } clear{w.a1_valid};
+  // w.a1 given by the caller holds for the state before this step only.
+  const bool given = w.a1_valid;
+  w.a1_valid = false;
   switch (integrator) {
     case Integrator::explicit_euler:  // §3.1
-      if (!w.a1_valid) net.acceleration(s.x, s.v, w.a1);
+      if (!given) net.acceleration(s.x, s.v, w.a1);
       s.x += h * s.v;
       s.v += h * w.a1;
       return;
     case Integrator::semi_implicit_euler:  // §3.2
-      if (!w.a1_valid) net.acceleration(s.x, s.v, w.a1);
+      if (!given) net.acceleration(s.x, s.v, w.a1);
       s.v += h * w.a1;
       s.x += h * s.v;
       return;
@@ -27,13 +26,13 @@ void linear_step(Integrator integrator, const LinearNetwork& net, double h, Line
       net.acceleration(s.x, w.v2, s.a);
       return;
     case Integrator::taylor2:  // §3.5: on a linear system ȧ = a(v, a)
-      if (!w.a1_valid) net.acceleration(s.x, s.v, w.a1);
+      if (!given) net.acceleration(s.x, s.v, w.a1);
       net.acceleration(s.v, w.a1, w.a2);
       s.x += h * s.v + (0.5 * h * h) * w.a1;
       s.v += h * w.a1 + (0.5 * h * h) * w.a2;
       return;
     case Integrator::midpoint:  // §3.6
-      if (!w.a1_valid) net.acceleration(s.x, s.v, w.a1);
+      if (!given) net.acceleration(s.x, s.v, w.a1);
       w.x2 = s.x + (0.5 * h) * s.v;
       w.v2 = s.v + (0.5 * h) * w.a1;
       net.acceleration(w.x2, w.v2, w.a2);
@@ -41,7 +40,7 @@ void linear_step(Integrator integrator, const LinearNetwork& net, double h, Line
       s.v += h * w.a2;
       return;
     case Integrator::heun:  // §3.7
-      if (!w.a1_valid) net.acceleration(s.x, s.v, w.a1);
+      if (!given) net.acceleration(s.x, s.v, w.a1);
       w.x2 = s.x + h * s.v;
       w.v2 = s.v + h * w.a1;
       net.acceleration(w.x2, w.v2, w.a2);
@@ -49,7 +48,7 @@ void linear_step(Integrator integrator, const LinearNetwork& net, double h, Line
       s.v += (0.5 * h) * (w.a1 + w.a2);
       return;
     case Integrator::rk4:  // §3.8
-      if (!w.a1_valid) net.acceleration(s.x, s.v, w.a1);
+      if (!given) net.acceleration(s.x, s.v, w.a1);
       w.v2 = s.v + (0.5 * h) * w.a1;
       w.x2 = s.x + (0.5 * h) * s.v;
       net.acceleration(w.x2, w.v2, w.a2);

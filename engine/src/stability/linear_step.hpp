@@ -21,7 +21,7 @@ struct LinearState {
 struct LinearWork {
   Eigen::Matrix3Xd a1, a2, a3, a4, x2, v2, x3, v3, x4, v4;
   /// a1 already holds the acceleration at s (the caller's, e.g. from its norm): the schemes
-  /// that start from a(x, v) skip that evaluation; cleared by linear_step.
+  /// that start from a(x, v) skip that evaluation; linear_step clears it.
   bool a1_valid = false;
 };
 
