@@ -145,6 +145,10 @@ RunResult record_run(const scene::Scene& scene, const RunSpec& spec, double h,
                         : 0.0,
           static_cast<long long>(cg.unconverged), static_cast<long long>(cg.solves));
     }
+    if (spec.integrator == Integrator::fast_mass_spring) {
+      r.solver = detail::format("%d local/global iterations per step",
+                                world.settings().solver.local_global_iterations);
+    }
   }
   r.trajectory.failure = r.message;
   return r;

@@ -42,6 +42,8 @@ double cost_per_step(const RunSpec& spec) {
       return 4.0;
     case Integrator::implicit_euler:
       return 6.0;
+    case Integrator::fast_mass_spring:
+      return 3.0;
     default:
       return 1.0;
   }

@@ -10,6 +10,7 @@
 
 #include "collide/collision_solver.hpp"
 #include "dynamics.hpp"
+#include "integrators/fast_mass_spring.hpp"
 #include "integrators/implicit_euler.hpp"
 #include "integrators/integrators.hpp"
 #include "loads.hpp"
@@ -55,6 +56,7 @@ struct Body {
       model = owned;
       dynamics = std::make_unique<Dynamics>(*model, &loads, threads);
       implicit.reset();
+      fast.reset();
       buffers.start_valid = false;
     }
     return *owned;
@@ -111,6 +113,7 @@ struct Body {
   std::unique_ptr<Dynamics> dynamics;
   Buffers buffers;
   std::unique_ptr<ImplicitEuler> implicit;  // built on the first implicit step only
+  std::unique_ptr<FastMassSpring> fast;     // built on the first fast-mass-spring step only
   State state;                              // the last accepted step
   State next;  // the step writes here; swapped in when accepted, then holds the state before it
   BlowUpGuard guard;

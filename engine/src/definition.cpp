@@ -282,6 +282,10 @@ std::optional<DefinitionIssue> check_settings(const WorldSettings& s) {
     return DefinitionIssue{"/solver/max_iterations", "must be >= 1",
                            std::to_string(s.solver.max_iterations),
                            "CG iteration cap per step, e.g. 1000"};
+  if (s.solver.local_global_iterations < 1)
+    return DefinitionIssue{"/solver/local_global_iterations", "must be >= 1",
+                           std::to_string(s.solver.local_global_iterations),
+                           "fast-mass-spring iterations per step, e.g. 10"};
   if (auto bad = positive("/guard/max_coordinate", s.guard.max_coordinate,
                           "largest |coordinate| in m, > 0, e.g. 1e10"))
     return bad;

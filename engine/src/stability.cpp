@@ -103,6 +103,7 @@ std::optional<double> stable_step(Integrator integrator, double omega) {
     case Integrator::rk4:
       return omega > 0.0 ? 2.0 * std::sqrt(2.0) / omega : inf;
     case Integrator::implicit_euler:
+    case Integrator::fast_mass_spring:
       return inf;
     case Integrator::explicit_euler:
     case Integrator::midpoint:

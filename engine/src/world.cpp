@@ -225,6 +225,10 @@ struct World::Impl {
         if (!b.implicit) b.implicit = std::make_unique<ImplicitEuler>(dyn);
         b.implicit->step(b.state, next, h, settings.solver, solver_stats);
         break;
+      case Integrator::fast_mass_spring:
+        if (!b.fast) b.fast = std::make_unique<FastMassSpring>(dyn);
+        b.fast->step(buf, b.state, next, h, settings.solver.local_global_iterations, solver_stats);
+        break;
     }
     next.step = next_step;
     next.t = next_t;

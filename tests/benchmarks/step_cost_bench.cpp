@@ -3,7 +3,7 @@
 // shear springs, k = 1000 N/m, c = 0.05 N·s/m, gravity) stepped by semi-implicit Euler with the
 // guard on and off, beside a minimal hand-written loop of the same physics on flat arrays (springs
 // then the Euler update; no guard, no pins test, no contacts) — the floor a general engine can
-// approach. Implicit Euler at h = 1/240 s with its CG iterations.
+// approach. Implicit Euler at h = 1/240 s with its CG iterations, fast mass-spring at the same h.
 // Run: build/bin/step_cost_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only
 //      (add --benchmark_filter=threads for the thread counts)
 #include <benchmark/benchmark.h>
@@ -121,6 +121,19 @@ void BM_Implicit(benchmark::State& st) {
         static_cast<double>(s.total_iterations) / static_cast<double>(s.solves);
 }
 
+// Fast mass-spring (engine/README.md §3.11) at h = 1/240 s with `iterations` local/global
+// iterations; the factorization is made in the first step, before the timed loop.
+void BM_FastMassSpring(benchmark::State& st) {
+  World world =
+      hanging_cloth(static_cast<int>(st.range(0)), Integrator::fast_mass_spring, 1.0 / 240.0, true);
+  WorldSettings settings = world.settings();
+  settings.solver.local_global_iterations = static_cast<int>(st.range(1));
+  world = World(world.model(), world.state(), settings);
+  if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
+  for (auto _ : st)
+    if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
+}
+
 BENCHMARK(BM_SemiImplicit)
     ->ArgNames({"n", "guard", "threads"})
     ->ArgsProduct({{32, 64, 128, 256}, {1, 0}, {1}})
@@ -140,6 +153,10 @@ BENCHMARK(BM_HandLoop)
 BENCHMARK(BM_Implicit)
     ->ArgNames({"n", "threads", "solver"})
     ->ArgsProduct({{32, 64, 128}, {1}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastMassSpring)
+    ->ArgNames({"n", "iterations"})
+    ->ArgsProduct({{32, 64, 128, 256}, {10}})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -15,6 +15,7 @@ add_executable(engine_tests
   contact_bodies_test.cpp
   implicit_linearization_test.cpp
   implicit_solvers_test.cpp
+  fast_mass_spring_test.cpp
   force_evaluations_test.cpp
   wind_flag_test.cpp
   grab_cloth_test.cpp

@@ -96,6 +96,7 @@ Eigen::MatrixXd step_matrix(Integrator integrator, const Eigen::MatrixXd& A, dou
       return P;
     }
     case Integrator::implicit_euler:
+    case Integrator::fast_mass_spring:
       break;
   }
   return I;

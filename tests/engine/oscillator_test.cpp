@@ -56,11 +56,18 @@ TEST(Oscillator, ErrorsMatchPhysicsReference) {
     Integrator integrator;
     double error;
   } reference[] = {
-      {Integrator::explicit_euler, 5.13e-2}, {Integrator::semi_implicit_euler, 2.74e-3},
-      {Integrator::stormer_verlet, 3.62e-5}, {Integrator::leapfrog, 3.62e-5},
-      {Integrator::midpoint, 1.67e-4},       {Integrator::heun, 1.67e-4},
-      {Integrator::taylor2, 1.67e-4},        {Integrator::rk4, 8.33e-10},
+      {Integrator::explicit_euler, 5.13e-2},
+      {Integrator::semi_implicit_euler, 2.74e-3},
+      {Integrator::stormer_verlet, 3.62e-5},
+      {Integrator::leapfrog, 3.62e-5},
+      {Integrator::midpoint, 1.67e-4},
+      {Integrator::heun, 1.67e-4},
+      {Integrator::taylor2, 1.67e-4},
+      {Integrator::rk4, 8.33e-10},
       {Integrator::implicit_euler, 4.88e-2},
+      // One spring along a line: the local step's direction never changes, so fast mass-spring
+      // is backward Euler exactly (engine/README.md §3.11), whatever its iteration count.
+      {Integrator::fast_mass_spring, 4.88e-2},
   };
   for (const auto& r : reference) {
     EXPECT_NEAR(error_at(osc, r.integrator, 0.01, 10.0), r.error, 0.01 * r.error)
@@ -88,6 +95,7 @@ TEST(Oscillator, ExactEnergyFactorsPerStep) {
     } cases[] = {
         {Integrator::explicit_euler, 1.0 + y2},
         {Integrator::implicit_euler, 1.0 / (1.0 + y2)},
+        {Integrator::fast_mass_spring, 1.0 / (1.0 + y2)},  // backward Euler here (§3.11)
         {Integrator::midpoint, 1.0 + y2 * y2 / 4.0},
         {Integrator::heun, 1.0 + y2 * y2 / 4.0},
         {Integrator::taylor2, 1.0 + y2 * y2 / 4.0},

@@ -245,7 +245,8 @@ TEST_F(SceneFiles, EveryForceTermAndSettingIsRead) {
                "viscous_drag": {"coefficient": 0.1},
                "gravitation": {"softening": 0.01},
                "constant": [{"particle": 1, "force": [4, 5, 6]}]},
-    "solver": {"method": "direct-ldlt", "tolerance": 1e-8, "max_iterations": 50},
+    "solver": {"method": "direct-ldlt", "tolerance": 1e-8, "max_iterations": 50,
+               "local_global_iterations": 7},
     "guard": {"enabled": false, "max_coordinate": 100, "energy_factor": 0}})"));
   EXPECT_EQ(scene.name, "full");
   EXPECT_EQ(scene.settings.integrator, Integrator::implicit_euler);
@@ -260,6 +261,7 @@ TEST_F(SceneFiles, EveryForceTermAndSettingIsRead) {
   EXPECT_EQ(scene.model.constant_forces[0].force, Eigen::Vector3d(4, 5, 6));
   EXPECT_EQ(scene.settings.solver.tolerance, 1e-8);
   EXPECT_EQ(scene.settings.solver.max_iterations, 50);
+  EXPECT_EQ(scene.settings.solver.local_global_iterations, 7);
   EXPECT_EQ(scene.settings.solver.method, ressort::LinearSolver::direct_ldlt);
   EXPECT_FALSE(scene.settings.guard.enabled);
   EXPECT_EQ(scene.settings.guard.max_coordinate, 100.0);

@@ -270,7 +270,7 @@ std::string json_vector(const Eigen::Vector3d& v) {
 std::vector<Integrator> explicit_integrators() {
   std::vector<Integrator> out;
   for (const Integrator i : all_integrators())
-    if (i != Integrator::implicit_euler) out.push_back(i);
+    if (!integrator_is_implicit(i)) out.push_back(i);
   return out;
 }
 

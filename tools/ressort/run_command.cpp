@@ -227,6 +227,11 @@ void print_summary(const scene::Scene& scene, const World& world, const RunResul
     fmt::print("CG          {} iterations in {} solves ({} unconverged)\n", cg.total_iterations,
                cg.solves, cg.unconverged);
   }
+  if (settings.integrator == Integrator::fast_mass_spring) {
+    const SolverStats& fms = world.solver_stats();
+    fmt::print("solver      {} local/global iterations per step, last update {:.3g} of the step\n",
+               settings.solver.local_global_iterations, fms.last_error);
+  }
   fmt::print("energy      {:.9g} J initial, {:.9g} J final\n", result.initial_energy,
              scene::scene_energy(scene, world).total());
   // Per body: where its particles are in trajectory.csv, and how it ended.

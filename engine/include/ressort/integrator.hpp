@@ -20,6 +20,9 @@ enum class Integrator {
   heun,            ///< Heun's (explicit trapezoidal) Runge–Kutta. Order 2.
   rk4,             ///< classic four-stage Runge–Kutta. Order 4.
   implicit_euler,  ///< linearized backward Euler, one sparse CG solve per step. Order 1.
+  /// backward Euler by local/global iterations over a prefactored constant matrix (Liu,
+  /// Bargteil, O'Brien & Kavan 2013), SolverSettings::local_global_iterations of them. Order 1.
+  fast_mass_spring,
 };
 
 /// The scene/command-line name of an integrator, e.g. "semi-implicit-euler".
@@ -33,5 +36,9 @@ std::span<const Integrator> all_integrators();
 
 /// Global order of accuracy of the scheme on smooth problems (1, 2 or 4).
 int integrator_order(Integrator integrator);
+
+/// True for the schemes that solve a system each step (implicit Euler, fast mass-spring):
+/// stable at every h on the linear networks of engine/README.md §3.9, §3.11, with solver counters.
+bool integrator_is_implicit(Integrator integrator);
 
 }  // namespace ressort

@@ -28,12 +28,15 @@
 
 namespace ressort {
 
-/// Counters of the implicit solver.
+/// Counters of the implicit solvers: implicit Euler's CG, or fast mass-spring's local/global
+/// iterations (engine/README.md §3.9, §3.11).
 struct SolverStats {
-  int last_iterations = 0;            ///< CG iterations of the last step
-  double last_error = 0.0;            ///< CG relative residual reached on the last step
-  std::int64_t total_iterations = 0;  ///< CG iterations summed over all steps
-  std::int64_t solves = 0;            ///< number of CG solves
+  int last_iterations = 0;  ///< CG (or local/global) iterations of the last step
+  /// CG relative residual reached on the last step; fast mass-spring: its last iteration's
+  /// update relative to the step's displacement, |x_k − x_{k−1}| / |x_k − x|
+  double last_error = 0.0;
+  std::int64_t total_iterations = 0;  ///< iterations summed over all steps
+  std::int64_t solves = 0;            ///< number of CG solves (fast mass-spring: of steps)
   std::int64_t unconverged = 0;       ///< solves that hit max_iterations before the tolerance
 };
 
@@ -241,10 +244,12 @@ class World {
   /// Evaluations of the forces F(x, v) made by step() so far, summed over bodies: 1 per step
   /// for the Euler schemes, Störmer–Verlet, leapfrog and Taylor-2 (which adds one Jacobian
   /// product), 2 for midpoint and Heun, 4 for rk4, 1 for implicit Euler (its Jacobian assembly
-  /// and CG iterations, contact re-solves included, are counted in solver_stats()).
-  /// The explicit schemes reuse an evaluation of the last step (Störmer–Verlet and leapfrog
-  /// their a(x), the others the accepted state's a(x, v), engine/README.md §16), so they pay one
-  /// more after each restart. Diagnostics (residual(), contact_forces()) are not counted.
+  /// and CG iterations, contact re-solves included, are counted in solver_stats()), 1 for fast
+  /// mass-spring (its local/global iterations are counted in solver_stats()).
+  /// The explicit schemes and fast mass-spring reuse an evaluation of the last step (Störmer–
+  /// Verlet and leapfrog their a(x), the others the accepted state's a(x, v), engine/README.md
+  /// §16), so they pay one more after each restart. Diagnostics (residual(), contact_forces()) are
+  /// not counted.
   std::int64_t force_evaluations() const;
 
  private:

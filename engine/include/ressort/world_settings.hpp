@@ -34,13 +34,17 @@ enum class LinearSolver {
   direct_ldlt,
 };
 
-/// Settings of the linear solve inside implicit Euler.
+/// Settings of the solves of the implicit schemes (implicit Euler's linear solve, fast
+/// mass-spring's iterations).
 struct SolverSettings {
   LinearSolver method = LinearSolver::cg_jacobi;  ///< how the system is solved
   double tolerance = 1e-10;   ///< relative residual |A Δv − b| / |b| at which CG stops (> 0)
   int max_iterations = 1000;  ///< CG iteration cap per step (≥ 1)
   /// where the step linearizes the forces (default: Baraff–Witkin, at x)
   ImplicitLinearization linearization = ImplicitLinearization::baraff_witkin;
+  /// fast-mass-spring: local/global iterations per step (≥ 1); each costs one pass over the
+  /// springs and two triangular solves (engine/README.md §3.11). Liu et al. use 10.
+  int local_global_iterations = 10;
 };
 
 /// What a world does when the guard refuses a body's step.
@@ -58,7 +62,7 @@ struct WorldSettings {
   Integrator integrator = Integrator::semi_implicit_euler;  ///< the scheme
   double dt = 1e-3;       ///< internal step h, s (> 0): step() takes one, step(frame_dt) several
   int max_substeps = 8;   ///< cap of internal steps per step(frame_dt) (≥ 1); the rest is dropped
-  SolverSettings solver;  ///< implicit Euler only
+  SolverSettings solver;  ///< implicit Euler and fast mass-spring only
   GuardSettings guard;    ///< checks after each step
   BlowUpPolicy policy = BlowUpPolicy::refuse;  ///< what a refused step does
   /// Threads a body's force pass may use (≥ 1). Results are bit-identical for every count

@@ -131,7 +131,7 @@ class StepMapSearch {
 
 bool damped_step_is_stable(const Model& model, const Eigen::Matrix3Xd& x, Integrator integrator,
                            double omega_max, double h) {
-  if (integrator == Integrator::implicit_euler) return true;
+  if (integrator_is_implicit(integrator)) return true;
   const std::optional<double> undamped = stable_step(integrator, omega_max);
   if (!(omega_max > 0.0)) return !undamped || h <= *undamped;
   StepMapSearch search(model, x, integrator, omega_max);
@@ -143,8 +143,8 @@ std::optional<double> damped_stable_step(const Model& model, const Eigen::Matrix
                                          Integrator integrator, double omega_max) {
   const double inf = std::numeric_limits<double>::infinity();
   const std::optional<double> undamped = stable_step(integrator, omega_max);
-  if (integrator == Integrator::implicit_euler) return inf;  // §3.9: stable at every h
-  if (!(omega_max > 0.0)) return undamped;                   // no stiffness: nothing oscillates
+  if (integrator_is_implicit(integrator)) return inf;  // §3.9, §3.11: stable at every h
+  if (!(omega_max > 0.0)) return undamped;             // no stiffness: nothing oscillates
   StepMapSearch search(model, x, integrator, omega_max);
   // Without damping the undamped limits are the exact ones of §4 (and explicit Euler and the
   // RK2 family grow at every h).

@@ -62,6 +62,7 @@ void linear_step(Integrator integrator, const LinearNetwork& net, double h, Line
       s.v += (h / 6.0) * (w.a1 + 2.0 * w.a2 + 2.0 * w.a3 + w.a4);
       return;
     case Integrator::implicit_euler:
+    case Integrator::fast_mass_spring:
       return;  // unconditionally stable: never stepped here
   }
 }

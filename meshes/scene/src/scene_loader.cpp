@@ -209,12 +209,13 @@ void read_colliders(const JsonNode& root, Scene& scene, std::string_view file) {
   }
 }
 
-/// "solver" (implicit Euler's CG) and "guard" (blow-up checks); defaults are WorldSettings'.
+/// "solver" (implicit Euler's CG, fast mass-spring's iterations) and "guard" (blow-up checks);
+/// defaults are WorldSettings'.
 void read_settings(const JsonNode& root, WorldSettings& settings) {
   constexpr std::int64_t kAny = 1LL << 40;  // the range is check_settings'
   if (const auto solver = root.optional_member("solver")) {
-    solver->expect_object({"method", "tolerance", "max_iterations"},
-                          "implicit-euler's linear solve settings");
+    solver->expect_object({"method", "tolerance", "max_iterations", "local_global_iterations"},
+                          "the implicit schemes' solve settings");
     if (const auto method = solver->optional_member("method")) {
       constexpr std::string_view fix =
           "\"cg-jacobi\" (default), \"cg-incomplete-cholesky\" or \"direct-ldlt\"";
@@ -238,6 +239,12 @@ void read_settings(const JsonNode& root, WorldSettings& settings) {
       const std::int64_t cap = iterations->integer(-kAny, kAny, fix);
       if (cap > 1'000'000'000) iterations->fail("must be <= 1000000000", fix);
       settings.solver.max_iterations = static_cast<int>(cap);
+    }
+    if (const auto iterations = solver->optional_member("local_global_iterations")) {
+      constexpr std::string_view fix = "fast-mass-spring iterations per step, e.g. 10";
+      const std::int64_t count = iterations->integer(-kAny, kAny, fix);
+      if (count > 1'000'000) iterations->fail("must be <= 1000000", fix);
+      settings.solver.local_global_iterations = static_cast<int>(count);
     }
   }
   if (const auto guard = root.optional_member("guard")) {

@@ -1,0 +1,66 @@
+#pragma once
+// Fast mass-spring (Liu, Bargteil, O'Brien & Kavan 2013, "Fast Simulation of Mass-Spring
+// Systems"): backward Euler written as the minimization of
+//   g(x) = ½ (x − y)ᵀ M (x − y) + h² Σ_s ½ k_s |x_j − x_i − d_s|² + h ½ (x − x_n)ᵀ D (x − x_n)
+// over the new positions x and the springs' directions d_s (|d_s| = L0), solved by alternating
+// a local step (each d_s = L0 (x_j − x_i)/|x_j − x_i|, exact) and a global step, the linear
+// system (M + h² L_k + h D) x = M y + h D x_n + h² J d whose matrix is constant: factored once
+// (Eigen's SimplicialLLT, one scalar n_free × n_free matrix for the three coordinates), each
+// iteration is two triangular solves. Both steps lower g, so the iteration converges
+// monotonically to backward Euler's solution (engine/README.md §3.11).
+//
+// D = Σ_s c_s (isotropic stencil of s) + ν I holds the spring damping and the drag implicitly
+// (a constant matrix). A spring's damping acts only along it, so the isotropic part in excess,
+// c_s (I − u uᵀ)(v_j − v_i), is added back explicitly at the start state: along the spring the
+// damping is implicit, across it the two parts cancel to first order (engine/README.md §3.11).
+// Every other force (gravity, loads, inputs, wind, gravitation) is explicit, from the start
+// state: y = x_n + h v_n + h² M⁻¹ F_explicit(x_n, v_n).
+
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <vector>
+
+#include "dynamics.hpp"
+#include "integrators/integrators.hpp"
+#include "ressort/state.hpp"
+#include "ressort/world.hpp"
+
+namespace ressort {
+
+class FastMassSpring {
+ public:
+  explicit FastMassSpring(const Dynamics& dyn) : dyn_(dyn) {}
+
+  /// One step of size h from `in` into `out` with `iterations` local/global iterations; the
+  /// first stage a(x_n, v_n) is buf.a when the world kept it (first same as last), else
+  /// evaluated here. Refactors the matrix when h, a mass, a pin, a stiffness, a damping or the
+  /// drag changed since the last factorization. Updates `stats`: iterations, and as last_error
+  /// the relative size of the last iteration's update |x_k − x_{k−1}| / |x_k − x_n|.
+  void step(Buffers& buf, const State& in, State& out, double h, int iterations,
+            SolverStats& stats);
+
+  /// Factorizations so far (a new one after each change of the matrix's values).
+  int factorizations() const { return factorizations_; }
+
+ private:
+  bool matrix_is_current(double h);
+  void factor(double h);
+
+  const Dynamics& dyn_;
+  std::vector<int> reduced_;  // particle → index among free particles, −1 if pinned
+  std::vector<int> free_;     // free particle indices
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt_;
+  // What the matrix was built from: h, the drag, then per particle m (0 if pinned) and per
+  // spring k and c. Compared when the dynamics' generation changes (an input force changes the
+  // generation but not the matrix, so a game's mouse does not refactor every frame).
+  std::vector<double> signature_;
+  std::uint64_t generation_ = 0;
+  bool factored_ = false;
+  int factorizations_ = 0;
+  Eigen::MatrixX3d b0_, rhs_, x_, previous_;  // reduced n_free × 3
+  Eigen::Matrix3Xd force_;                    // F_explicit, N, 3×N
+  Eigen::Matrix3Xd end_;                      // pinned particles' x at t + h, 3×N
+};
+
+}  // namespace ressort
