@@ -78,3 +78,23 @@ add_custom_target(ressort_git_commit
   VERBATIM)
 add_dependencies(ressort_compare ressort_git_commit)
 target_include_directories(ressort_compare PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# ressort::bullet — Ressort inside Bullet: a btSoftBodySolver that steps a btSoftRigidDynamicsWorld's
+# soft bodies with the engine (compare/README.md §16). Unlike ressort::compare, its public header
+# derives from Bullet's btSoftBodySolver and so includes Bullet's headers: Bullet (float64) is
+# linked PUBLIC, which hands every consumer Bullet's SYSTEM include directories and the
+# BT_USE_DOUBLE_PRECISION define, so a program cannot build its Bullet calls in float against a
+# double library. ressort::compare keeps Bullet PRIVATE as before.
+add_library(ressort_bullet
+  src/bullet_plugin/body_mapping.cpp
+  src/bullet_plugin/node_write_back.cpp
+  src/bullet_plugin/rigid_contacts.cpp
+  src/bullet_plugin/soft_body_solver.cpp
+)
+add_library(ressort::bullet ALIAS ressort_bullet)
+set_target_properties(ressort_bullet PROPERTIES EXPORT_NAME bullet OUTPUT_NAME ressort_bullet)
+target_include_directories(ressort_bullet
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/bullet_plugin)
+target_link_libraries(ressort_bullet PUBLIC ressort::engine PkgConfig::BULLET_FLOAT64
+                      PRIVATE ressort_warnings)

@@ -1,0 +1,142 @@
+// The soft–rigid contact solve of the plugin (compare/README.md §16.3). From each RContact of
+// m_rcontacts it reads the node (m_node), the rigid object (m_cti.m_colObj), the contact plane
+// (m_cti.m_normal, pointing out of the rigid object, and m_cti.m_offset: the plane
+// n·x + offset = 0 is the rigid surface grown by the soft body's margin) and computes the rest
+// itself; Bullet's precomputed impulse terms m_c0–m_c4 belong to its position solver
+// (PSolve_RContacts) and are not used.
+#include "rigid_contacts.hpp"
+
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <vector>
+
+#include "body_mapping.hpp"
+#include "vectors.hpp"
+
+namespace ressort::bullet::detail {
+
+namespace {
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
+  Eigen::Matrix3d s;
+  s << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
+  return s;
+}
+
+Eigen::Matrix3d eigen(const btMatrix3x3& m) {
+  Eigen::Matrix3d e;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) e(r, c) = m[r][c];
+  return e;
+}
+
+// One node–rigid contact during the sweeps.
+struct Row {
+  int node = 0;
+  btRigidBody* dynamic = nullptr;       // takes the opposite impulse; null: static or kinematic
+  const btRigidBody* moving = nullptr;  // whose surface velocity the node sees (or null: at rest)
+  Eigen::Vector3d normal;               // out of the rigid object, unit
+  Eigen::Vector3d arm;                  // contact point − rigid centre of mass, m
+  Eigen::Matrix3d mass_inverse;         // relative velocity change per unit impulse, 1/kg
+  double normal_mass_inverse = 0.0;     // nᵀ K n, 1/kg
+  double bias = 0.0;                    // normal separation speed that removes penetration, m/s
+  double friction = 0.0;                // μ
+  double normal_impulse = 0.0;          // accumulated, N·s (≥ 0)
+  Eigen::Vector3d tangent_impulse = Eigen::Vector3d::Zero();  // accumulated, N·s
+};
+
+}  // namespace
+
+int resolve_rigid_contacts(btSoftBody& body, const Eigen::VectorXd& inverse_mass, double h,
+                           int iterations, Eigen::Matrix3Xd& x, Eigen::Matrix3Xd& v,
+                           Eigen::Matrix3Xd& impulse) {
+  impulse.setZero(3, x.cols());
+  std::vector<Row> rows;
+  rows.reserve(static_cast<std::size_t>(body.m_rcontacts.size()));
+  for (int c = 0; c < body.m_rcontacts.size(); ++c) {
+    const btSoftBody::RContact& contact = body.m_rcontacts[c];
+    const btCollisionObject* object = contact.m_cti.m_colObj;
+    if (object == nullptr || !object->hasContactResponse()) continue;  // triggers
+    Row row;
+    row.node = node_index(body, contact.m_node);
+    const btRigidBody* rigid = btRigidBody::upcast(object);
+    const bool is_dynamic =
+        rigid != nullptr && !object->isStaticOrKinematicObject() && rigid->getInvMass() > 0;
+    row.moving = rigid;
+    row.dynamic = is_dynamic ? const_cast<btRigidBody*>(rigid) : nullptr;
+    const double im = inverse_mass(row.node);
+    const double imb = is_dynamic ? rigid->getInvMass() : 0.0;
+    if (im + imb <= 0.0) continue;
+    row.normal = eigen(contact.m_cti.m_normal);
+    const Eigen::Vector3d point = x.col(row.node);
+    row.arm = rigid != nullptr ? Eigen::Vector3d(point - eigen(rigid->getCenterOfMassPosition()))
+                               : Eigen::Vector3d::Zero();
+    row.mass_inverse = (im + imb) * Eigen::Matrix3d::Identity();
+    if (is_dynamic) {
+      const Eigen::Matrix3d r = skew(row.arm);
+      row.mass_inverse -= r * eigen(rigid->getInvInertiaTensorWorld()) * r;
+    }
+    row.normal_mass_inverse = row.normal.dot(row.mass_inverse * row.normal);
+    // Penetration into the margin band, removed over one step scaled by Bullet's own contact
+    // hardness (kCHR for dynamic bodies, kKHR for static and kinematic ones, as
+    // PSolve_RContacts): without it a resting rigid body sinks by g h² per step, since its
+    // transform is integrated before the soft bodies' constraints (compare/README.md §16.3).
+    const double depth = row.normal.dot(point) + contact.m_cti.m_offset;
+    const double hardness = object->isStaticOrKinematicObject() ? body.m_cfg.kKHR : body.m_cfg.kCHR;
+    row.bias = hardness * std::max(0.0, -depth) / h;
+    // Bullet's combination for these contacts (CollideSDF_RS): kDF × the object's friction.
+    row.friction = body.m_cfg.kDF * object->getFriction();
+    rows.push_back(row);
+  }
+  if (rows.empty()) return 0;
+
+  const Eigen::Matrix3Xd v_before = v;
+  const auto apply = [&](Row& row, const Eigen::Vector3d& j) {
+    v.col(row.node) += inverse_mass(row.node) * j;
+    impulse.col(row.node) += j;
+    if (row.dynamic != nullptr) row.dynamic->applyImpulse(bt(-j), bt(row.arm));
+  };
+  const auto relative_velocity = [&](const Row& row) -> Eigen::Vector3d {
+    const Eigen::Vector3d surface = row.moving != nullptr
+                                        ? eigen(row.moving->getVelocityInLocalPoint(bt(row.arm)))
+                                        : Eigen::Vector3d::Zero();
+    return v.col(row.node) - surface;
+  };
+  for (int sweep = 0; sweep < iterations; ++sweep) {
+    for (Row& row : rows) {
+      // Normal: separation speed at least the bias, the accumulated impulse never pulling.
+      const double vn = row.normal.dot(relative_velocity(row));
+      const double total =
+          std::max(0.0, row.normal_impulse + (row.bias - vn) / row.normal_mass_inverse);
+      const double dn = total - row.normal_impulse;
+      row.normal_impulse = total;
+      apply(row, dn * row.normal);
+      // Coulomb friction: the impulse that stops the tangential slip, its accumulated total
+      // kept inside the cone |J_t| ≤ μ J_n (sticking inside, sliding at μ J_n on the edge).
+      const Eigen::Vector3d vr = relative_velocity(row);
+      const Eigen::Vector3d vt = vr - row.normal * row.normal.dot(vr);
+      const double slip = vt.norm();
+      if (slip <= 0.0) continue;
+      const Eigen::Vector3d t = vt / slip;
+      Eigen::Vector3d tangent = row.tangent_impulse - (slip / t.dot(row.mass_inverse * t)) * t;
+      const double limit = row.friction * row.normal_impulse;
+      if (tangent.norm() > limit) tangent *= limit / tangent.norm();
+      apply(row, tangent - row.tangent_impulse);
+      row.tangent_impulse = tangent;
+    }
+  }
+  // Positions follow the velocity change over the step (x' = x̃ + h Δv), so a contact node ends
+  // where semi-implicit Euler from its corrected velocity puts it, as Ressort's own supports do.
+  // A node in several contacts moves once.
+  std::vector<bool> moved(static_cast<std::size_t>(x.cols()), false);
+  for (const Row& row : rows) {
+    if (moved[static_cast<std::size_t>(row.node)]) continue;
+    moved[static_cast<std::size_t>(row.node)] = true;
+    x.col(row.node) += h * (v.col(row.node) - v_before.col(row.node));
+  }
+  return static_cast<int>(rows.size());
+}
+
+}  // namespace ressort::bullet::detail
