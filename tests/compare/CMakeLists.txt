@@ -37,3 +37,10 @@ target_compile_definitions(compare_long_tests PRIVATE
   RESSORT_SCENES_DIR="${RESSORT_SCENES_DIR}")
 add_dependencies(compare_long_tests ressort)
 ressort_discover_tests(compare_long_tests PROPERTIES LABELS long TIMEOUT 900)
+
+# The Ressort soft-body solver plugin inside Bullet (ressort::bullet, compare/README.md §16), and
+# the README's example program built and run as a test.
+add_executable(bullet_plugin_tests bullet_plugin_test.cpp)
+target_link_libraries(bullet_plugin_tests PRIVATE ressort::bullet GTest::gtest_main
+                      ressort_warnings)
+ressort_discover_tests(bullet_plugin_tests PROPERTIES TIMEOUT 600)
