@@ -78,4 +78,88 @@ TEST(BulletPlugin, ClothMatchesRessortAloneForEveryIntegrator) {
   }
 }
 
+// 2. A 0.2 m, 1 kg box dropped from 2 cm onto a 15×15 trampoline of 1 m (0.225 kg, k = 5000 N/m,
+// c = 0.5 N·s/m) pinned at its four corners, stepped with implicit Euler for 3 s.
+TEST(BulletPlugin, BoxRestsOnATrampolineWithRessortsSag) {
+  const int n = 15;
+  const double node_mass = 0.001, k = 5000.0, c = 0.5, drag = 0.2, half = 0.1, box_mass = 1.0;
+  const BodyDef cloth =
+      test::grid_cloth(n, 1.0, 0.0, node_mass, k, c, {0, n - 1, n * (n - 1), n * n - 1});
+  bullet::SolverSettings settings;
+  settings.integrator = Integrator::implicit_euler;
+  settings.links = {k, c};
+  settings.drag = drag;
+  bullet::SoftBodySolver plugin(settings);
+  test::BulletWorld bullet(&plugin, kGravity, 0.005);
+  const double margin = 0.005;
+  btSoftBody* soft = bullet.add_soft(test::soft_body(bullet.world->getWorldInfo(), cloth, margin));
+  btRigidBody* box = bullet.add_rigid(std::make_unique<btBoxShape>(btVector3(half, half, half)),
+                                      box_mass, btVector3(0, half + margin + 0.02, 0), 0.5);
+
+  const int steps = 4 * 1024, averaged = 256;
+  Eigen::Matrix3Xd mean_force = Eigen::Matrix3Xd::Zero(3, cloth.size());
+  int inside = 0;
+  double deepest = 0.0;
+  btVector3 rest_start(0, 0, 0);
+  for (int step = 1; step <= steps; ++step) {
+    bullet.world->stepSimulation(kStep, 0);
+    bullet.world->getWorldInfo().m_sparsesdf.GarbageCollect();
+    if (step == steps - averaged) rest_start = box->getCenterOfMassPosition();
+    if (step > steps - averaged) mean_force += plugin.contact_forces(soft) / averaged;
+    // No node inside the box (its own geometry, not Bullet's distance field): a node's position
+    // in the box's frame must lie outside the 0.2 m cube, to 0.1 mm.
+    const btTransform& pose = box->getWorldTransform();
+    for (int i = 0; i < soft->m_nodes.size(); ++i) {
+      const btVector3 p = pose.invXform(soft->m_nodes[i].m_x);
+      const double d =
+          std::min({half - std::abs(p.x()), half - std::abs(p.y()), half - std::abs(p.z())});
+      deepest = std::max(deepest, d);
+      if (d > 1e-4) ++inside;
+    }
+  }
+  const double weight = box_mass * 9.81;
+  const Vector3d support = mean_force.rowwise().sum();
+  const Eigen::Matrix3Xd x = nodes(*soft);
+  std::printf("box y %.6f v %.3g, support %.6f N (weight %.6f), contacts %d, lowest node %.6f\n",
+              box->getCenterOfMassPosition().y(), box->getLinearVelocity().length(), -support.y(),
+              weight, plugin.contact_count(soft), x.row(1).minCoeff());
+
+  // Ressort alone, same cloth, loaded at the contact nodes by the plugin's mean contact forces
+  // (reversed: what the box pushes on them), to equilibrium.
+  BodyDef loaded = cloth;
+  loaded.viscous_drag = drag;
+  for (int i = 0; i < cloth.size(); ++i)
+    if (mean_force.col(i).norm() > 0) loaded.constant_forces.push_back({i, mean_force.col(i)});
+  WorldSettings reference;
+  reference.integrator = Integrator::implicit_euler;
+  reference.dt = kStep;
+  World alone(reference, Vector3d(0, -9.81, 0));
+  const BodyId body = alone.add_body(loaded);
+  for (int step = 0; step < steps; ++step) alone.step();
+  const double sag = -x.row(1).minCoeff(), sag_alone = -alone.state(body).x.row(1).minCoeff();
+  std::printf("alone: %s\n", alone.status().message().c_str());
+  std::printf("sag plugin %.6f m, alone %.6f m, error %.3g%%, residual %.3g\n", sag, sag_alone,
+              100 * std::abs(sag - sag_alone) / sag_alone, alone.residual().force);
+  std::printf("deepest node inside the box %.3g m\n", deepest);
+  // Tolerances: the 2% for the sag and the support; the box's drift over the averaging
+  // window (0.25 s) below 10 µm, i.e. at rest (its velocity right after the contact solve is
+  // the g·h it loses to gravity in the next step, compare/README.md §16.3, so its position, not
+  // its velocity, is what shows rest); and no node inside the box by more than 0.1 mm.
+  EXPECT_TRUE(plugin.status(soft).ok()) << plugin.status(soft).message();
+  EXPECT_TRUE(alone.status().ok()) << alone.status().message();
+  EXPECT_LT((box->getCenterOfMassPosition() - rest_start).length(), 1e-5);
+  EXPECT_NEAR(-support.y(), weight, 0.02 * weight);
+  // The box loads the trampoline: it sags well below its own-weight sag (Ressort alone, unloaded).
+  BodyDef unloaded = cloth;
+  unloaded.viscous_drag = drag;
+  World bare(reference, Vector3d(0, -9.81, 0));
+  const BodyId bare_body = bare.add_body(unloaded);
+  for (int step = 0; step < steps; ++step) bare.step();
+  const double own_sag = -bare.state(bare_body).x.row(1).minCoeff();
+  std::printf("own-weight sag %.6f m\n", own_sag);
+  EXPECT_GT(sag, own_sag + 0.01);
+  EXPECT_NEAR(sag, sag_alone, 0.02 * sag_alone);
+  EXPECT_EQ(inside, 0);
+}
+
 }  // namespace

@@ -92,7 +92,6 @@ int resolve_rigid_contacts(btSoftBody& body, const Eigen::VectorXd& inverse_mass
   }
   if (rows.empty()) return 0;
 
-  const Eigen::Matrix3Xd v_before = v;
   const auto apply = [&](Row& row, const Eigen::Vector3d& j) {
     v.col(row.node) += inverse_mass(row.node) * j;
     impulse.col(row.node) += j;
@@ -126,15 +125,6 @@ int resolve_rigid_contacts(btSoftBody& body, const Eigen::VectorXd& inverse_mass
       apply(row, tangent - row.tangent_impulse);
       row.tangent_impulse = tangent;
     }
-  }
-  // Positions follow the velocity change over the step (x' = x̃ + h Δv), so a contact node ends
-  // where semi-implicit Euler from its corrected velocity puts it, as Ressort's own supports do.
-  // A node in several contacts moves once.
-  std::vector<bool> moved(static_cast<std::size_t>(x.cols()), false);
-  for (const Row& row : rows) {
-    if (moved[static_cast<std::size_t>(row.node)]) continue;
-    moved[static_cast<std::size_t>(row.node)] = true;
-    x.col(row.node) += h * (v.col(row.node) - v_before.col(row.node));
   }
   return static_cast<int>(rows.size());
 }

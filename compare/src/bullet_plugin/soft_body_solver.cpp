@@ -117,9 +117,10 @@ void SoftBodySolver::map(btSoftBody* soft) {
   }
   const auto material = body_materials_.find(soft);
   const auto links = link_materials_.find(soft);
-  const BodyDef def = detail::body_def(
+  BodyDef def = detail::body_def(
       *soft, material != body_materials_.end() ? material->second : settings_.links,
       links != link_materials_.end() ? links->second : std::map<int, LinkMaterial>{});
+  def.viscous_drag = settings_.drag;
   auto body = std::make_unique<Body>(
       soft, World(world_settings(settings_), eigen(soft->m_worldInfo->m_gravity)));
   body->id = body->world.add_body(def);

@@ -30,6 +30,9 @@ struct SolverSettings {
   BlowUpPolicy policy = BlowUpPolicy::reset_body;
   /// The material of every link of a body without a per-body or per-link setting.
   LinkMaterial links;
+  /// Viscous drag ν on every node, N·s/m (≥ 0): force −ν v, Ressort's BodyDef::viscous_drag
+  /// (Bullet's dimensionless kDP is not used).
+  double drag = 0.0;
   /// Gauss–Seidel sweeps over a body's soft–rigid contacts per step (≥ 1,
   /// compare/README.md §16.3).
   int contact_iterations = 8;
