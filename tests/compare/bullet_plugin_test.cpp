@@ -162,4 +162,86 @@ TEST(BulletPlugin, BoxRestsOnATrampolineWithRessortsSag) {
   EXPECT_EQ(inside, 0);
 }
 
+// The sphere's mechanical energy: translation, rotation and gravity (zero at the origin, as
+// ressort's), J.
+double rigid_energy(const btRigidBody& body, const btVector3& g) {
+  const btVector3 v = body.getLinearVelocity(), w = body.getAngularVelocity();
+  const btVector3 Iw = body.getInvInertiaTensorWorld().inverse() * w;
+  return 0.5 * v.length2() / body.getInvMass() + 0.5 * w.dot(Iw) -
+         g.dot(body.getCenterOfMassPosition()) / body.getInvMass();
+}
+
+// 3. A 0.5 kg sphere of radius 0.15 m on a 1.5 m cloth (32×32 nodes of 0.5 g, k = 2000 N/m,
+// c = 0.2 N·s/m, drag 0.005 N·s/m) pinned along its four edges, implicit Euler: settled for 1 s in
+// the dip its weight makes (the ball damped by Bullet's rigid damping meanwhile), then rolled
+// at 0.5 m/s for 1 s: it rolls up the dip's side, back through it and up the other side.
+TEST(BulletPlugin, SphereRollsAcrossAPinnedCloth) {
+  const int n = 32;
+  const double margin = 0.005, radius = 0.15, mass = 0.5, speed = 0.5;
+  std::vector<int> edges;
+  for (int i = 0; i < n * n; ++i)
+    if (i / n == 0 || i / n == n - 1 || i % n == 0 || i % n == n - 1) edges.push_back(i);
+  const BodyDef cloth = test::grid_cloth(n, 1.5, 0.0, 0.0005, 2000.0, 0.2, edges);
+  bullet::SolverSettings settings;
+  settings.integrator = Integrator::implicit_euler;
+  settings.links = {2000.0, 0.2};
+  settings.drag = 0.005;
+  bullet::SoftBodySolver plugin(settings);
+  test::BulletWorld bullet(&plugin, kGravity, 0.005);
+  btSoftBody* soft = bullet.add_soft(test::soft_body(bullet.world->getWorldInfo(), cloth, margin));
+  soft->m_cfg.kDF = 1.0;  // μ = kDF × the rigid body's friction (compare/README.md §16.3)
+  btRigidBody* ball = bullet.add_rigid(std::make_unique<btSphereShape>(radius), mass,
+                                       btVector3(0, radius + margin, 0), 0.5);
+  ball->setDamping(0.99, 0.99);
+  for (int step = 0; step < 1024; ++step) bullet.world->stepSimulation(kStep, 0);
+  ball->setDamping(0, 0);
+  ball->setLinearVelocity(btVector3(speed, 0, 0));
+  ball->setAngularVelocity(btVector3(0, 0, -speed / radius));  // rolling without slipping
+
+  const auto total = [&] {
+    return plugin.world(soft).energy().total() + rigid_energy(*ball, kGravity);
+  };
+  bullet.world->stepSimulation(kStep, 0);
+  const double start = total();
+  double highest = start, rise = 0.0, lowest = start;
+  double rolling_lowest = 0.0, rolling_rise = 0.0;
+  int touching = 0, finite = 0;
+  const int steps = 1024, settle = 64;
+  for (int step = 1; step <= steps; ++step) {
+    bullet.world->stepSimulation(kStep, 0);
+    bullet.world->getWorldInfo().m_sparsesdf.GarbageCollect();
+    bool ball_contact = false;
+    for (int c = 0; c < soft->m_rcontacts.size(); ++c)
+      ball_contact = ball_contact || soft->m_rcontacts[c].m_cti.m_colObj == ball;
+    touching += ball_contact;
+    const Eigen::Matrix3Xd x = nodes(*soft);
+    const btVector3 p = ball->getCenterOfMassPosition();
+    finite += x.allFinite() && std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+    const double e = total();
+    lowest = std::min(lowest, e);
+    rise = std::max(rise, e - lowest);  // growth since the lowest energy so far
+    if (step == settle) rolling_lowest = e;
+    if (step >= settle) {
+      rolling_lowest = std::min(rolling_lowest, e);
+      rolling_rise = std::max(rolling_rise, e - rolling_lowest);
+    }
+    highest = std::max(highest, e);
+  }
+  const btVector3 p = ball->getCenterOfMassPosition();
+  std::printf(
+      "start %.6f J, highest %.6f J, largest rise %.3g J (after %d steps: %.3g J), end "
+      "%.6f J; ball at %.4f %.4f, touching %d of %d steps\n",
+      start, highest, rise, settle, rolling_rise, total(), p.x(), p.y(), touching, steps);
+  // Tolerance: growth of the total (cloth + ball) mechanical energy, at any time over its lowest
+  // value so far, below 1 mJ, 0.25% of the run's 0.4 J. The contacts are inelastic and the cloth
+  // damped, so the energy may only fall; what can give some back is the separation speed that
+  // removes a penetration (compare/README.md §16.3) and the rigid body's symplectic Euler, whose
+  // discrete energy oscillates by up to M |g| h |v| = 2.4 mJ per step here. Measured: 0.05 mJ.
+  EXPECT_EQ(finite, steps);
+  EXPECT_EQ(touching, steps);
+  EXPECT_LE(highest, start + 1e-3);
+  EXPECT_LE(rise, 1e-3);
+  EXPECT_LT(total(), start);
+  EXPECT_GT(p.x(), 0.3);  // it rolled across, from x = 0
+
 }  // namespace

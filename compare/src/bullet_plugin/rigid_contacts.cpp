@@ -42,6 +42,7 @@ struct Row {
   Eigen::Matrix3d mass_inverse;         // relative velocity change per unit impulse, 1/kg
   double normal_mass_inverse = 0.0;     // nᵀ K n, 1/kg
   double bias = 0.0;                    // normal separation speed that removes penetration, m/s
+  double push = 0.0;                    // normal move of the node alone that removes penetration, m
   double friction = 0.0;                // μ
   double normal_impulse = 0.0;          // accumulated, N·s (≥ 0)
   Eigen::Vector3d tangent_impulse = Eigen::Vector3d::Zero();  // accumulated, N·s
@@ -81,11 +82,17 @@ int resolve_rigid_contacts(btSoftBody& body, const Eigen::VectorXd& inverse_mass
     row.normal_mass_inverse = row.normal.dot(row.mass_inverse * row.normal);
     // Penetration into the margin band, removed over one step scaled by Bullet's own contact
     // hardness (kCHR for dynamic bodies, kKHR for static and kinematic ones, as
-    // PSolve_RContacts): without it a resting rigid body sinks by g h² per step, since its
-    // transform is integrated before the soft bodies' constraints (compare/README.md §16.3).
+    // PSolve_RContacts), compare/README.md §16.3. Against a dynamic body as a separation speed
+    // (bias), momentum both ways: its transform is integrated before the soft bodies'
+    // constraints, so without it a resting body sinks by g h² per step. Against a static or
+    // kinematic object as a move of the node alone (push), no velocity: a separation speed there
+    // would be kinetic energy given to the cloth at every step it rests on a floor.
     const double depth = row.normal.dot(point) + contact.m_cti.m_offset;
-    const double hardness = object->isStaticOrKinematicObject() ? body.m_cfg.kKHR : body.m_cfg.kCHR;
-    row.bias = hardness * std::max(0.0, -depth) / h;
+    const double penetration = std::max(0.0, -depth);
+    if (is_dynamic)
+      row.bias = body.m_cfg.kCHR * penetration / h;
+    else
+      row.push = body.m_cfg.kKHR * penetration;
     // Bullet's combination for these contacts (CollideSDF_RS): kDF × the object's friction.
     row.friction = body.m_cfg.kDF * object->getFriction();
     rows.push_back(row);
@@ -126,6 +133,7 @@ int resolve_rigid_contacts(btSoftBody& body, const Eigen::VectorXd& inverse_mass
       row.tangent_impulse = tangent;
     }
   }
+  for (const Row& row : rows) x.col(row.node) += row.push * row.normal;
   return static_cast<int>(rows.size());
 }
 
