@@ -204,9 +204,8 @@ TEST(BulletPlugin, SphereRollsAcrossAPinnedCloth) {
   bullet.world->stepSimulation(kStep, 0);
   const double start = total();
   double highest = start, rise = 0.0, lowest = start;
-  double rolling_lowest = 0.0, rolling_rise = 0.0;
   int touching = 0, finite = 0;
-  const int steps = 1024, settle = 64;
+  const int steps = 1024;
   for (int step = 1; step <= steps; ++step) {
     bullet.world->stepSimulation(kStep, 0);
     bullet.world->getWorldInfo().m_sparsesdf.GarbageCollect();
@@ -220,18 +219,13 @@ TEST(BulletPlugin, SphereRollsAcrossAPinnedCloth) {
     const double e = total();
     lowest = std::min(lowest, e);
     rise = std::max(rise, e - lowest);  // growth since the lowest energy so far
-    if (step == settle) rolling_lowest = e;
-    if (step >= settle) {
-      rolling_lowest = std::min(rolling_lowest, e);
-      rolling_rise = std::max(rolling_rise, e - rolling_lowest);
-    }
     highest = std::max(highest, e);
   }
   const btVector3 p = ball->getCenterOfMassPosition();
   std::printf(
-      "start %.6f J, highest %.6f J, largest rise %.3g J (after %d steps: %.3g J), end "
-      "%.6f J; ball at %.4f %.4f, touching %d of %d steps\n",
-      start, highest, rise, settle, rolling_rise, total(), p.x(), p.y(), touching, steps);
+      "start %.6f J, highest %.6f J, largest rise %.3g J, end %.6f J; ball at %.4f %.4f, "
+      "touching %d of %d steps\n",
+      start, highest, rise, total(), p.x(), p.y(), touching, steps);
   // Tolerance: growth of the total (cloth + ball) mechanical energy, at any time over its lowest
   // value so far, below 1 mJ, 0.25% of the run's 0.4 J. The contacts are inelastic and the cloth
   // damped, so the energy may only fall; what can give some back is the separation speed that
@@ -243,5 +237,6 @@ TEST(BulletPlugin, SphereRollsAcrossAPinnedCloth) {
   EXPECT_LE(rise, 1e-3);
   EXPECT_LT(total(), start);
   EXPECT_GT(p.x(), 0.3);  // it rolled across, from x = 0
+}
 
 }  // namespace
