@@ -21,3 +21,14 @@ target_include_directories(collision_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/e
 target_link_libraries(collision_bench PRIVATE ressort::engine benchmark::benchmark ressort_warnings)
 add_test(NAME benchmark.collision.smoke
          COMMAND collision_bench --benchmark_min_time=0.001 --benchmark_filter=/32)
+
+# A cloth in Bullet's soft-rigid world: Bullet's default soft-body solver against Ressort's plugin
+# (compare/README.md §16.6). Built with the Bullet comparison only.
+if(RESSORT_BUILD_COMPARE)
+  add_executable(bullet_plugin_bench bullet_plugin_bench.cpp)
+  target_include_directories(bullet_plugin_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/compare)
+  target_link_libraries(bullet_plugin_bench PRIVATE ressort::bullet benchmark::benchmark
+                        ressort_warnings)
+  add_test(NAME benchmark.bullet_plugin.smoke
+           COMMAND bullet_plugin_bench --benchmark_min_time=0.001 --benchmark_filter=/32)
+endif()

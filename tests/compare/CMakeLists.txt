@@ -44,3 +44,10 @@ add_executable(bullet_plugin_tests bullet_plugin_test.cpp)
 target_link_libraries(bullet_plugin_tests PRIVATE ressort::bullet GTest::gtest_main
                       ressort_warnings)
 ressort_discover_tests(bullet_plugin_tests PROPERTIES TIMEOUT 600)
+# The example of README.md ("Ressort inside Bullet"), built and run; bullet_plugin_tests checks
+# that the README shows this file verbatim.
+add_executable(bullet_plugin_example ${PROJECT_SOURCE_DIR}/compare/examples/trampoline.cpp)
+target_link_libraries(bullet_plugin_example PRIVATE ressort::bullet ressort_warnings)
+add_test(NAME BulletPlugin.example COMMAND bullet_plugin_example)
+target_compile_definitions(bullet_plugin_tests PRIVATE
+  RESSORT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <string>
 
 #include "plugin_scene.hpp"
 #include "ressort/bullet/soft_body_solver.hpp"
@@ -237,6 +240,70 @@ TEST(BulletPlugin, SphereRollsAcrossAPinnedCloth) {
   EXPECT_LE(rise, 1e-3);
   EXPECT_LT(total(), start);
   EXPECT_GT(p.x(), 0.3);  // it rolled across, from x = 0
+}
+
+// 4. Bodies added and removed while the world runs are picked up at the next step; a body's own
+// inputs (btSoftBody::addForce, a node moved by the program) reach the Ressort state; per-link
+// materials take effect.
+TEST(BulletPlugin, FollowsBodiesAndInputsWhileTheWorldRuns) {
+  const BodyDef cloth = test::grid_cloth(4, 1.0, 1.0, 1.0 / 16.0, 100.0, 0.1, {0, 3});
+  bullet::SoftBodySolver plugin;
+  test::BulletWorld bullet(&plugin, kGravity);
+  btSoftBody* first = bullet.add_soft(test::soft_body(bullet.world->getWorldInfo(), cloth, 0.01));
+  bullet.world->stepSimulation(kStep, 0);
+  ASSERT_TRUE(plugin.contains(first));
+  EXPECT_EQ(plugin.world(first).model().size(), 16);
+  EXPECT_EQ(plugin.world(first).model().springs.size(), cloth.springs.size());
+  EXPECT_EQ(plugin.world(first).triangles(plugin.world(first).bodies().front()).size(), 18u);
+
+  btSoftBody* second = bullet.add_soft(test::soft_body(bullet.world->getWorldInfo(), cloth, 0.01));
+  EXPECT_FALSE(plugin.contains(second));
+  bullet.world->stepSimulation(kStep, 0);
+  EXPECT_TRUE(plugin.contains(second));
+  // The first body stepped twice, the second once: the worlds are the bodies' own.
+  EXPECT_EQ(plugin.world(first).step_count(), 2);
+  EXPECT_EQ(plugin.world(second).step_count(), 1);
+
+  // A force (N) on a free node for one step: Δv = F h / m on top of gravity's.
+  const Vector3d before = plugin.world(second).state().v.col(5);
+  second->addForce(btVector3(1.0, 0, 0), 5);
+  bullet.world->stepSimulation(kStep, 0);
+  EXPECT_NEAR(plugin.world(second).state().v(0, 5) - before.x(), 1.0 * kStep * 16.0, 1e-3);
+  EXPECT_TRUE(second->m_nodes[5].m_f.isZero());
+
+  // A node the program moves is where the next step starts from.
+  second->m_nodes[10].m_x += btVector3(0, 0.1, 0);
+  const double moved = second->m_nodes[10].m_x.y();
+  bullet.world->stepSimulation(kStep, 0);
+  EXPECT_NEAR(second->m_nodes[10].m_x.y(), moved, 1e-3);
+
+  // Per-link stiffness, N/m.
+  plugin.set_link_material(second, 2, {300.0, 0.0});
+  bullet.world->stepSimulation(kStep, 0);
+  EXPECT_EQ(plugin.world(second).model().springs[2].stiffness, 300.0);
+  EXPECT_EQ(plugin.world(second).model().springs[3].stiffness, 1000.0);  // settings().links
+
+  bullet.world->removeSoftBody(first);
+  bullet.world->stepSimulation(kStep, 0);
+  EXPECT_FALSE(plugin.contains(first));
+  EXPECT_TRUE(plugin.contains(second));
+  EXPECT_THROW(plugin.world(first), std::out_of_range);
+  bullet.world->addSoftBody(first);  // back in: mapped afresh from its nodes
+  bullet.world->stepSimulation(kStep, 0);
+  EXPECT_TRUE(plugin.contains(first));
+  EXPECT_EQ(plugin.world(first).step_count(), 1);
+}
+
+// README.md ("Ressort inside Bullet") shows compare/examples/trampoline.cpp verbatim; the
+// example itself is built and run by the test BulletPlugin.example.
+TEST(BulletPlugin, ReadmeShowsTheExampleVerbatim) {
+  const auto read = [](const std::string& path) {
+    std::ifstream in(std::string(RESSORT_SOURCE_DIR) + "/" + path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string example = read("compare/examples/trampoline.cpp");
+  ASSERT_FALSE(example.empty());
+  EXPECT_NE(read("README.md").find("```cpp\n" + example + "```\n"), std::string::npos);
 }
 
 }  // namespace
