@@ -1,7 +1,7 @@
 # ressort::compare — the same scene in Bullet 3.24 (deformable and classic soft-body worlds),
-# trajectory metrics against a reference, and the comparison report. This is the only target that
-# links Bullet (README.md, "Conventions" 7: each outside dependency enters the build in exactly
-# one target).
+# trajectory metrics against a reference, and the comparison report. Bullet enters the build only
+# in this directory (README.md, "Conventions" 7): here, PRIVATE, and in the plugin ressort::bullet
+# below, PUBLIC.
 # The shared scene suite lives in compare/scenes/ and is used by tests and tools.
 #
 # Bullet: Debian's libbullet-dev ships a double-precision build next to the float one

@@ -43,7 +43,8 @@ ressort_discover_tests(compare_long_tests PROPERTIES LABELS long TIMEOUT 900)
 add_executable(bullet_plugin_tests bullet_plugin_test.cpp)
 target_link_libraries(bullet_plugin_tests PRIVATE ressort::bullet GTest::gtest_main
                       ressort_warnings)
-ressort_discover_tests(bullet_plugin_tests PROPERTIES TIMEOUT 600)
+ressort_discover_tests(bullet_plugin_tests PROPERTIES TIMEOUT 600
+  HEAVY BulletPlugin.BoxRestsOnATrampolineWithRessortsSag BulletPlugin.SphereRollsAcrossAPinnedCloth)
 # The example of README.md ("Ressort inside Bullet"), built and run; bullet_plugin_tests checks
 # that the README shows this file verbatim.
 add_executable(bullet_plugin_example ${PROJECT_SOURCE_DIR}/compare/examples/trampoline.cpp)
