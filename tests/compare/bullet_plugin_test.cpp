@@ -4,6 +4,8 @@
 // while the world runs.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -304,6 +306,53 @@ TEST(BulletPlugin, ReadmeShowsTheExampleVerbatim) {
   const std::string example = read("compare/examples/trampoline.cpp");
   ASSERT_FALSE(example.empty());
   EXPECT_NE(read("README.md").find("```cpp\n" + example + "```\n"), std::string::npos);
+}
+
+// 5. Coulomb friction against a static object: a small stiff cloth (4×4 nodes, 0.3 m, 16 × 10 g)
+// lying on a static box tilted by α, μ = kDF × friction = 0.4 (arctan μ = 21.8°), 1 s from rest,
+// semi-implicit Euler. 3° below arctan μ it sticks: displacement along the slope below 0.1 mm (a
+// sliding cloth would move ½ g (sin α − μ cos α) t², 11 cm at 3° above). 3° above it slides with
+// the acceleration g (sin α − μ cos α): distance within 5% of ½ a t² (the cloth starts at rest on
+// the surface, so the only departure is the first steps' settling into the margin band).
+TEST(BulletPlugin, ClothSticksOrSlidesOnAnInclineAsCoulombSays) {
+  const double mu = 0.4, limit = std::atan(mu);
+  for (const double alpha : {limit - 3.0 * M_PI / 180.0, limit + 3.0 * M_PI / 180.0}) {
+    SCOPED_TRACE(alpha * 180.0 / M_PI);
+    const double margin = 0.005;
+    BodyDef cloth = test::grid_cloth(4, 0.3, 0.0, 0.01, 2000.0, 0.5, {});
+    // Onto the incline: rotated by α about z, then lifted to the margin above the box's top face.
+    const Eigen::Matrix3d tilt = Eigen::AngleAxisd(alpha, Vector3d::UnitZ()).toRotationMatrix();
+    const Vector3d up = tilt * Vector3d::UnitY();
+    for (int i = 0; i < cloth.size(); ++i)
+      cloth.positions.col(i) = tilt * cloth.positions.col(i) + margin * up;
+    bullet::SolverSettings settings;
+    settings.links = {2000.0, 0.5};
+    bullet::SoftBodySolver plugin(settings);
+    test::BulletWorld bullet(&plugin, kGravity, 0.005);
+    btSoftBody* soft =
+        bullet.add_soft(test::soft_body(bullet.world->getWorldInfo(), cloth, margin));
+    soft->m_cfg.kDF = 1.0;
+    btRigidBody* slope = bullet.add_rigid(std::make_unique<btBoxShape>(btVector3(3, 0.5, 3)), 0,
+                                          btVector3(0, 0, 0), mu);
+    btTransform pose;
+    pose.setIdentity();
+    pose.setRotation(btQuaternion(btVector3(0, 0, 1), alpha));
+    pose.setOrigin(btVector3(-0.5 * up.x(), -0.5 * up.y(), 0));  // top face through the origin
+    slope->setWorldTransform(pose);
+    const Vector3d down_slope = tilt * Vector3d(-1, 0, 0);  // x rotated: −x goes down for α > 0
+    const Vector3d start = nodes(*soft).rowwise().mean();
+    for (int step = 0; step < 1024; ++step) bullet.world->stepSimulation(kStep, 0);
+    const double moved = (nodes(*soft).rowwise().mean() - start).dot(down_slope);
+    const double expected =
+        std::max(0.0, 0.5 * 9.81 * (std::sin(alpha) - mu * std::cos(alpha)));  // ½ a t², t = 1 s
+    std::printf("alpha %.2f deg: moved %.6f m down the slope, Coulomb %.6f m\n",
+                alpha * 180.0 / M_PI, moved, expected);
+    EXPECT_TRUE(plugin.status(soft).ok());
+    if (expected == 0.0)
+      EXPECT_LT(std::abs(moved), 1e-4);
+    else
+      EXPECT_NEAR(moved, expected, 0.05 * expected);
+  }
 }
 
 }  // namespace

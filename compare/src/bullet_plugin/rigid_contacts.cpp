@@ -98,6 +98,7 @@ int resolve_rigid_contacts(btSoftBody& body, const Eigen::VectorXd& inverse_mass
     rows.push_back(row);
   }
   if (rows.empty()) return 0;
+  const Eigen::Matrix3Xd v_before = v;
 
   const auto apply = [&](Row& row, const Eigen::Vector3d& j) {
     v.col(row.node) += inverse_mass(row.node) * j;
@@ -133,7 +134,20 @@ int resolve_rigid_contacts(btSoftBody& body, const Eigen::VectorXd& inverse_mass
       row.tangent_impulse = tangent;
     }
   }
-  for (const Row& row : rows) x.col(row.node) += row.push * row.normal;
+  // Against static and kinematic objects the node also moves by h Δv (x' = x̃ + h Δv, the
+  // semi-implicit Euler update of Ressort's own supports, README.md "Supports"), so that a
+  // sticking node does not creep by h² times its tangential acceleration at every step. Against
+  // a dynamic body the velocities alone change: moving resting nodes by h Δv puts an implicit
+  // integrator's equilibrium h² a_contact away, 7% of the trampoline's sag of
+  // compare/README.md §16.6 (and the body, integrated before this solve, would not follow).
+  std::vector<bool> moved(static_cast<std::size_t>(x.cols()), false);
+  for (const Row& row : rows) {
+    if (row.dynamic != nullptr) continue;
+    x.col(row.node) += row.push * row.normal;
+    if (moved[static_cast<std::size_t>(row.node)]) continue;
+    moved[static_cast<std::size_t>(row.node)] = true;
+    x.col(row.node) += h * (v.col(row.node) - v_before.col(row.node));
+  }
   return static_cast<int>(rows.size());
 }
 
