@@ -83,6 +83,34 @@ TEST(BulletPlugin, ClothMatchesRessortAloneForEveryIntegrator) {
   }
 }
 
+// 1b. The same with Bullet's frame stepping: stepSimulation(1/64 s, 16, 1/1024 s) takes 16
+// internal steps per frame (Bullet interpolates only rigid bodies' motion states between them;
+// the nodes are the last internal step's), so after 32 frames the cloth is where 512 steps of
+// ressort::World put it, bit for bit with implicit Euler and rk4 (bound 1e-12 of the size).
+TEST(BulletPlugin, FrameSubstepsAreInternalSteps) {
+  const BodyDef cloth = test::grid_cloth(8, 1.0, 1.0, 1.0 / 64.0, 10.0, 0.01, {0, 7});
+  for (const Integrator integrator : {Integrator::rk4, Integrator::implicit_euler}) {
+    bullet::SolverSettings settings;
+    settings.integrator = integrator;
+    settings.links = {10.0, 0.01};
+    bullet::SoftBodySolver plugin(settings);
+    test::BulletWorld bullet(&plugin, kGravity);
+    btSoftBody* soft = bullet.add_soft(test::soft_body(bullet.world->getWorldInfo(), cloth, 0.01));
+    WorldSettings reference;
+    reference.integrator = integrator;
+    reference.dt = kStep;
+    World alone(reference, Vector3d(0, -9.81, 0));
+    const BodyId body = alone.add_body(cloth);
+    for (int frame = 0; frame < 32; ++frame) {
+      EXPECT_EQ(bullet.world->stepSimulation(16 * kStep, 16, kStep), 16);
+      for (int k = 0; k < 16; ++k) alone.step();
+    }
+    const Eigen::Matrix3Xd d = nodes(*soft) - alone.state(body).x;
+    EXPECT_LE(std::sqrt(d.colwise().squaredNorm().mean()) / diagonal(cloth.positions), 1e-12);
+    EXPECT_EQ(plugin.world(soft).step_count(), 512);
+  }
+}
+
 // 2. A 0.2 m, 1 kg box dropped from 2 cm onto a 15×15 trampoline of 1 m (0.225 kg, k = 5000 N/m,
 // c = 0.5 N·s/m) pinned at its four corners, stepped with implicit Euler for 3 s.
 TEST(BulletPlugin, BoxRestsOnATrampolineWithRessortsSag) {
