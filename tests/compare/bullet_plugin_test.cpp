@@ -14,6 +14,8 @@
 #include <limits>
 #include <string>
 
+#include <BulletSoftBody/btSoftBodyHelpers.h>
+
 #include "plugin_scene.hpp"
 #include "ressort/bullet/soft_body_solver.hpp"
 #include "ressort/ressort.hpp"
@@ -380,6 +382,54 @@ TEST(BulletPlugin, ClothSticksOrSlidesOnAnInclineAsCoulombSays) {
       EXPECT_LT(std::abs(moved), 1e-4);
     else
       EXPECT_NEAR(moved, expected, 0.05 * expected);
+  }
+}
+
+// Records the lines Bullet's debug drawing asks for.
+struct LineRecorder : btIDebugDraw {
+  std::vector<btVector3> ends;
+  void drawLine(const btVector3& from, const btVector3& to, const btVector3&) override {
+    ends.push_back(from);
+    ends.push_back(to);
+  }
+  void drawContactPoint(const btVector3&, const btVector3&, btScalar, int,
+                        const btVector3&) override {}
+  void reportErrorWarning(const char*) override {}
+  void draw3dText(const btVector3&, const char*) override {}
+  void setDebugMode(int) override {}
+  int getDebugMode() const override { return DBG_DrawWireframe; }
+};
+
+// 7. Bullet's own drawing of a soft body (btSoftBodyHelpers::Draw, what the debug drawer of
+// btSoftRigidDynamicsWorld calls) draws the stepped cloth: every link it draws joins two nodes'
+// positions as Ressort stepped them, and the node normals m_n are the unit normals of the faces
+// around them.
+TEST(BulletPlugin, BulletsDebugDrawingShowsTheSteppedCloth) {
+  const BodyDef cloth = test::grid_cloth(6, 1.0, 1.0, 1.0 / 36.0, 50.0, 0.05, {0, 5});
+  bullet::SoftBodySolver plugin;
+  test::BulletWorld bullet(&plugin, kGravity);
+  btSoftBody* soft = bullet.add_soft(test::soft_body(bullet.world->getWorldInfo(), cloth, 0.01));
+  for (int step = 0; step < 256; ++step) bullet.world->stepSimulation(kStep, 0);
+  LineRecorder drawer;
+  btSoftBodyHelpers::Draw(soft, &drawer, fDrawFlags::Links);
+  ASSERT_EQ(drawer.ends.size(), 2 * cloth.springs.size());
+  const Eigen::Matrix3Xd& x = plugin.world(soft).state().x;
+  EXPECT_GT((x - cloth.positions).norm(), 0.1);  // it swung
+  for (std::size_t l = 0; l < cloth.springs.size(); ++l) {
+    const btVector3& a = drawer.ends[2 * l];
+    const btVector3& b = drawer.ends[2 * l + 1];
+    EXPECT_EQ(Vector3d(a.x(), a.y(), a.z()), Vector3d(x.col(cloth.springs[l].i)));
+    EXPECT_EQ(Vector3d(b.x(), b.y(), b.z()), Vector3d(x.col(cloth.springs[l].j)));
+  }
+  // Normals: unit, and along Ressort's own surface normals (both area-weighted sums of the
+  // adjacent faces' normals; Ressort's come as floats, so 1e-7 apart at best).
+  std::vector<float> normals(3 * static_cast<std::size_t>(cloth.size()));
+  plugin.world(soft).surface_normals(plugin.world(soft).bodies().front(), normals);
+  for (int i = 0; i < cloth.size(); ++i) {
+    const btVector3& n = soft->m_nodes[i].m_n;
+    EXPECT_NEAR(n.length(), 1.0, 1e-12);
+    const Vector3d ours(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
+    EXPECT_GT(Vector3d(n.x(), n.y(), n.z()).dot(ours), 0.999);
   }
 }
 
