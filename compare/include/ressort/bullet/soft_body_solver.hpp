@@ -5,7 +5,9 @@
 /// its broad phase, its soft–rigid contact detection and its rigid bodies (compare/README.md
 /// §16). Switching a Bullet program is one constructor argument:
 ///
-///     ressort::bullet::SoftBodySolver plugin({.links = {.stiffness = 500.0, .damping = 0.05}});
+///     ressort::bullet::SolverSettings settings;
+///     settings.links = {.stiffness = 500.0, .damping = 0.05};  // N/m, N·s/m
+///     ressort::bullet::SoftBodySolver plugin(settings);  // declared before the world
 ///     btSoftRigidDynamicsWorld world(&dispatcher, &broadphase, &solver, &config, &plugin);
 ///
 /// This header includes Bullet's: a program that uses it must be built against the same Bullet
