@@ -16,6 +16,7 @@ add_executable(engine_tests
   implicit_linearization_test.cpp
   implicit_solvers_test.cpp
   fast_mass_spring_test.cpp
+  golden_hashes_test.cpp
   force_evaluations_test.cpp
   wind_flag_test.cpp
   grab_cloth_test.cpp
@@ -29,4 +30,7 @@ add_executable(engine_tests
 )
 target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE ressort::engine GTest::gtest_main ressort_warnings)
-ressort_discover_tests(engine_tests HEAVY DampedStableStep.MatchesTheExactSpectralRadiusOnAMassRatioChain)
+target_compile_definitions(engine_tests PRIVATE
+  RESSORT_GOLDEN_HASHES="${CMAKE_CURRENT_SOURCE_DIR}/golden_hashes.txt")
+ressort_discover_tests(engine_tests HEAVY DampedStableStep.MatchesTheExactSpectralRadiusOnAMassRatioChain
+                                    GoldenHashes.*)

@@ -16,7 +16,7 @@ TEST(IntegratorNames, EveryNameRoundTripsAndIsUnique) {
   }
   EXPECT_EQ(names, (std::set<std::string>{"explicit-euler", "semi-implicit-euler", "stormer-verlet",
                                           "leapfrog", "taylor2", "midpoint", "heun", "rk4",
-                                          "implicit-euler"}));
+                                          "implicit-euler", "fast-mass-spring"}));
 }
 
 TEST(IntegratorNames, UnknownNameIsRejected) {
@@ -35,6 +35,7 @@ TEST(IntegratorNames, OrdersAreThoseOfPhysicsMd) {
   EXPECT_EQ(integrator_order(Integrator::midpoint), 2);
   EXPECT_EQ(integrator_order(Integrator::heun), 2);
   EXPECT_EQ(integrator_order(Integrator::rk4), 4);
+  EXPECT_EQ(integrator_order(Integrator::fast_mass_spring), 1);  // backward Euler's
 }
 
 }  // namespace ressort

@@ -288,7 +288,7 @@ TEST_F(RunCommand, SlurmRunsTheSweepAsAJobArrayAndMergesIt) {
   // in the wall times they draw, .ressort-output in run id and sizes.
   EXPECT_EQ(file_names(sharded), file_names(plain));
   const auto rows = without_wall_s(plain / "work_precision.csv");
-  ASSERT_EQ(rows.size(), 28u);  // 9 schemes x 3 steps + header
+  ASSERT_EQ(rows.size(), 31u);  // 10 schemes x 3 steps + header
   EXPECT_EQ(without_wall_s(sharded / "work_precision.csv"), rows);
   EXPECT_EQ(read_text(sharded / "orders.csv"), read_text(plain / "orders.csv"));
   const auto info = measured_run_info(plain / "run_info.json");

@@ -6,8 +6,8 @@
 // a local step (each d_s = L0 (x_j − x_i)/|x_j − x_i|, exact) and a global step, the linear
 // system (M + h² L_k + h D) x = M y + h D x_n + h² J d whose matrix is constant: factored once
 // (Eigen's SimplicialLLT, one scalar n_free × n_free matrix for the three coordinates), each
-// iteration is two triangular solves. Both steps lower g, so the iteration converges
-// monotonically to backward Euler's solution (engine/README.md §3.11).
+// iteration is two triangular solves with the three coordinates at once. Both steps lower g, so the
+// iteration converges monotonically to backward Euler's solution (engine/README.md §3.11).
 //
 // D = Σ_s c_s (isotropic stencil of s) + ν I holds the spring damping and the drag implicitly
 // (a constant matrix). A spring's damping acts only along it, so the isotropic part in excess,
@@ -46,6 +46,8 @@ class FastMassSpring {
  private:
   bool matrix_is_current(double h);
   void factor(double h);
+  // x_ = A⁻¹ rhs_ for the three coordinates in one pass over the factor (see the .cpp).
+  void solve();
 
   const Dynamics& dyn_;
   std::vector<int> reduced_;  // particle → index among free particles, −1 if pinned
@@ -58,9 +60,10 @@ class FastMassSpring {
   std::uint64_t generation_ = 0;
   bool factored_ = false;
   int factorizations_ = 0;
-  Eigen::MatrixX3d b0_, rhs_, x_, previous_;  // reduced n_free × 3
-  Eigen::Matrix3Xd force_;                    // F_explicit, N, 3×N
-  Eigen::Matrix3Xd end_;                      // pinned particles' x at t + h, 3×N
+  Eigen::VectorXi permutation_;                   // the factor's fill-reducing ordering P
+  Eigen::Matrix3Xd b0_, rhs_, x_, previous_, z_;  // reduced 3 × n_free (xyz interleaved)
+  Eigen::Matrix3Xd force_;                        // F_explicit, N, 3×N
+  Eigen::Matrix3Xd end_;                          // pinned particles' x at t + h, 3×N
 };
 
 }  // namespace ressort
