@@ -385,6 +385,91 @@ TEST(BulletPlugin, ClothSticksOrSlidesOnAnInclineAsCoulombSays) {
   }
 }
 
+// One run of the determinism test below: two 8×8 trampolines of 0.5 m (1/64 kg nodes, pinned at
+// their corners) side by side, 2 cm apart, and a 0.3 m, 0.5 kg box dropped across both, 0.25 s
+// of semi-implicit Euler. The cloths are added to the world left then right in every run, but
+// their btSoftBody objects are allocated so that the left one's address is below the right
+// one's when `left_lower` is set and above it otherwise (allocations are retried, the rejected
+// ones kept alive so that the allocator cannot hand the same addresses back). Returns every
+// node's position, then the box's position and orientation, and the contacts of each cloth.
+struct TwoClothRun {
+  std::vector<double> state;
+  int left_contacts = 0, right_contacts = 0;
+  bool left_lower = false;
+};
+
+TwoClothRun two_cloths_under_a_box(bool left_lower) {
+  const BodyDef centred = test::grid_cloth(8, 0.5, 0.0, 1.0 / 64.0, 500.0, 0.1, {0, 7, 56, 63});
+  BodyDef left = centred, right = centred;
+  left.positions.row(0).array() -= 0.26;
+  right.positions.row(0).array() += 0.26;
+  bullet::SolverSettings settings;
+  settings.links = {500.0, 0.1};
+  settings.drag = 0.05;
+  bullet::SoftBodySolver plugin(settings);
+  test::BulletWorld bullet(&plugin, kGravity, 0.005);
+  btSoftBodyWorldInfo& info = bullet.world->getWorldInfo();
+  std::vector<std::unique_ptr<btSoftBody>> rejected;
+  std::unique_ptr<btSoftBody> a, b;
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    if (attempt % 2 == 0) {
+      a = test::soft_body(info, left, 0.005);
+      b = test::soft_body(info, right, 0.005);
+    } else {
+      b = test::soft_body(info, right, 0.005);
+      a = test::soft_body(info, left, 0.005);
+    }
+    if ((a.get() < b.get()) == left_lower) break;
+    rejected.push_back(std::move(a));
+    rejected.push_back(std::move(b));
+  }
+  TwoClothRun run;
+  run.left_lower = a.get() < b.get();
+  btSoftBody* l = bullet.add_soft(std::move(a));
+  btSoftBody* r = bullet.add_soft(std::move(b));
+  btRigidBody* box = bullet.add_rigid(std::make_unique<btBoxShape>(btVector3(0.15, 0.15, 0.15)),
+                                      0.5, btVector3(0, 0.15 + 0.005 + 0.01, 0), 0.5);
+  for (int step = 0; step < 256; ++step) {
+    bullet.world->stepSimulation(kStep, 0);
+    info.m_sparsesdf.GarbageCollect();
+  }
+  for (const btSoftBody* soft : {l, r})
+    for (int i = 0; i < soft->m_nodes.size(); ++i)
+      for (int c = 0; c < 3; ++c) run.state.push_back(soft->m_nodes[i].m_x[c]);
+  const btTransform& pose = box->getWorldTransform();
+  for (int c = 0; c < 3; ++c) run.state.push_back(pose.getOrigin()[c]);
+  for (int c = 0; c < 4; ++c) run.state.push_back(pose.getRotation()[c]);
+  run.left_contacts = plugin.contact_count(l);
+  run.right_contacts = plugin.contact_count(r);
+  return run;
+}
+
+// 6. Determinism: the plugin steps and resolves its bodies in the order of the world's soft-body
+// array (compare/README.md §16.1), not in the order of their addresses, which address-space
+// randomization changes from one run of a program to the next. Two cloths under one rigid box
+// are the case where that order shows: each cloth's contact impulses change the box's velocity
+// that the other's contact solve then sees. Representative of two runs with different
+// addresses: the two runs here give the cloths both address orders for the same world order, so
+// a solver that went by address would resolve the two cloths in opposite orders (measured with
+// the former std::map order: the runs differ). The box must rest on both cloths, else the order
+// would not matter; the results must be equal bit for bit.
+TEST(BulletPlugin, TwoClothsUnderOneBoxStepTheSameWhateverTheirAddresses) {
+  const TwoClothRun first = two_cloths_under_a_box(true);
+  const TwoClothRun second = two_cloths_under_a_box(false);
+  ASSERT_TRUE(first.left_lower);
+  ASSERT_FALSE(second.left_lower);
+  EXPECT_GT(first.left_contacts, 0);
+  EXPECT_GT(first.right_contacts, 0);
+  ASSERT_EQ(first.state.size(), second.state.size());
+  int differing = 0;
+  for (std::size_t i = 0; i < first.state.size(); ++i)
+    differing += first.state[i] != second.state[i];
+  std::printf("contacts left %d right %d; coordinates differing between the runs: %d of %zu\n",
+              first.left_contacts, first.right_contacts, differing, first.state.size());
+  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(first.state, second.state);
+}
+
 // Records the lines Bullet's debug drawing asks for.
 struct LineRecorder : btIDebugDraw {
   std::vector<btVector3> ends;

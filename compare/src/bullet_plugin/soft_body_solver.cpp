@@ -136,9 +136,11 @@ void SoftBodySolver::map(btSoftBody* soft) {
 
 void SoftBodySolver::optimize(btAlignedObjectArray<btSoftBody*>& softBodies, bool forceUpdate) {
   std::set<const btSoftBody*> present;
+  order_.clear();
   for (int b = 0; b < softBodies.size(); ++b) {
     btSoftBody* soft = softBodies[b];
-    present.insert(soft);
+    if (!present.insert(soft).second) continue;  // listed twice: stepped once
+    order_.push_back(soft);
     if (forceUpdate || !bodies_.contains(soft)) map(soft);
   }
   for (auto b = bodies_.begin(); b != bodies_.end();) {
@@ -155,7 +157,8 @@ void SoftBodySolver::optimize(btAlignedObjectArray<btSoftBody*>& softBodies, boo
 void SoftBodySolver::copyBackToSoftBodies(bool /*bMove*/) {}
 
 void SoftBodySolver::predictMotion(btScalar dt) {
-  for (auto& [key, body_ptr] : bodies_) {
+  for (btSoftBody* const key : order_) {
+    std::unique_ptr<Body>& body_ptr = bodies_.at(key);
     btSoftBody& soft = *body_ptr->soft;
     if (!soft.isActive()) continue;  // as btDefaultSoftBodySolver
     // A change of topology or of a mass is a new body (its state and materials carried over).
@@ -216,8 +219,10 @@ void SoftBodySolver::predictMotion(btScalar dt) {
 }
 
 void SoftBodySolver::solveConstraints(btScalar /*dt*/) {
-  for (auto& [key, body_ptr] : bodies_) {
-    Body& b = *body_ptr;
+  // In the world's order: bodies touching the same rigid body see its velocity as the bodies
+  // before them left it (compare/README.md §16.3).
+  for (btSoftBody* const key : order_) {
+    Body& b = *bodies_.at(key);
     btSoftBody& soft = *b.soft;
     if (!soft.isActive() || soft.m_rcontacts.size() == 0) continue;
     State state = b.world.state(b.id);
@@ -235,8 +240,8 @@ void SoftBodySolver::solveConstraints(btScalar /*dt*/) {
 }
 
 void SoftBodySolver::updateSoftBodies() {
-  for (auto& [key, b] : bodies_)
-    if (b->soft->isActive()) b->soft->updateNormals();  // as btSoftBody::integrateMotion
+  for (btSoftBody* const soft : order_)
+    if (soft->isActive()) soft->updateNormals();  // as btSoftBody::integrateMotion
 }
 
 void SoftBodySolver::processCollision(btSoftBody* body, const btCollisionObjectWrapper* other) {

@@ -22,6 +22,7 @@
 #include <ressort/energy.hpp>
 #include <ressort/step_status.hpp>
 #include <ressort/world.hpp>
+#include <vector>
 
 #include "ressort/bullet/solver_settings.hpp"
 
@@ -96,7 +97,13 @@ class SoftBodySolver : public btSoftBodySolver {
   void map(btSoftBody* body);
 
   SolverSettings settings_;
+  // The bodies by pointer, for the API's lookups only: iterating a map keyed by addresses goes in
+  // an order that changes from run to run (address-space randomization), and the order in which
+  // two bodies' contact impulses reach a shared rigid body changes the results.
   std::map<const btSoftBody*, std::unique_ptr<Body>> bodies_;
+  // The order every step goes in: the world's soft-body array as optimize() last received it,
+  // the same in every run of the same program (compare/README.md §16.1).
+  std::vector<btSoftBody*> order_;
   std::map<const btSoftBody*, LinkMaterial> body_materials_;
   std::map<const btSoftBody*, std::map<int, LinkMaterial>> link_materials_;
 };
