@@ -44,7 +44,7 @@ add_executable(bullet_plugin_tests bullet_plugin_test.cpp)
 target_link_libraries(bullet_plugin_tests PRIVATE ressort::bullet GTest::gtest_main
                       ressort_warnings)
 ressort_discover_tests(bullet_plugin_tests PROPERTIES TIMEOUT 600
-  HEAVY BulletPlugin.BoxRestsOnATrampolineWithRessortsSag BulletPlugin.SphereRollsAcrossAPinnedCloth)
+  HEAVY BulletPlugin.BoxRestsOnATrampolineWithRessortsSag BulletPlugin.SphereRollsAcrossADrapedCloth)
 # The example of README.md ("Ressort inside Bullet"), built and run; bullet_plugin_tests checks
 # that the README shows this file verbatim.
 add_executable(bullet_plugin_example ${PROJECT_SOURCE_DIR}/compare/examples/trampoline.cpp)

@@ -1,7 +1,7 @@
 // The Ressort soft-body solver plugin inside Bullet (compare/README.md §16, issue 14): the same
 // cloth stepped by the plugin in a btSoftRigidDynamicsWorld and by ressort::World alone, a box
-// resting on a trampoline, a sphere rolling across a cloth on a floor, bodies added and removed
-// while the world runs.
+// resting on a trampoline, a sphere rolling across a cloth draped on a floor, bodies added and
+// removed while the world runs, two runs of two cloths under one box.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -206,72 +206,129 @@ double rigid_energy(const btRigidBody& body, const btVector3& g) {
          g.dot(body.getCenterOfMassPosition()) / body.getInvMass();
 }
 
-// 3. A 0.5 kg sphere of radius 0.15 m on a 1.5 m cloth (32×32 nodes of 0.5 g, k = 2000 N/m,
-// c = 0.2 N·s/m, drag 0.005 N·s/m) pinned along its four edges, implicit Euler: settled for 1 s in
-// the dip its weight makes (the ball damped by Bullet's rigid damping meanwhile), then rolled
-// at 0.5 m/s for 1 s: it rolls up the dip's side, back through it and up the other side.
-TEST(BulletPlugin, SphereRollsAcrossAPinnedCloth) {
+// What a run of the draped-cloth test below measured.
+struct DrapedRoll {
+  int steps = 0, finite = 0, touching = 0;
+  double start = 0, highest = 0, rise = 0, end = 0;  // J
+  double deepest = -1e9;  // largest depth of a node inside the sphere, m (< 0: none inside)
+  double widest =
+      -1e9;  // largest gap between the sphere and the band while rolling, m (≤ 0: in it)
+  double above = 1e9;      // smallest height of the sphere's bottom over the nodes under it, m
+  double floor_gap = 1e9;  // smallest height of the sphere's bottom over the floor, m
+  double x = 0;            // the sphere's final x, m
+};
+
+// A 0.5 kg sphere of radius 0.15 m on a 1 m cloth lying free on a static floor (a box whose top
+// face is y = 0): 32×32 nodes of 0.5 g (a = 3.2 cm), k = 2000 N/m, c = 0.2 N·s/m, drag
+// 0.005 N·s/m, margin 5 mm, the nodes starting on the floor's band (y = margin), μ = 0.5
+// everywhere, implicit Euler. The sphere is put down at x = −0.25 m and settled for 0.25 s (its
+// motion damped by Bullet's rigid damping meanwhile), then rolled at 0.5 m/s in +x for `steps`
+// steps, watched at every step.
+DrapedRoll roll_on_a_draped_cloth(int contact_iterations, int steps) {
   const int n = 32;
   const double margin = 0.005, radius = 0.15, mass = 0.5, speed = 0.5;
-  std::vector<int> edges;
-  for (int i = 0; i < n * n; ++i)
-    if (i / n == 0 || i / n == n - 1 || i % n == 0 || i % n == n - 1) edges.push_back(i);
-  const BodyDef cloth = test::grid_cloth(n, 1.5, 0.0, 0.0005, 2000.0, 0.2, edges);
+  const BodyDef cloth = test::grid_cloth(n, 1.0, margin, 0.0005, 2000.0, 0.2, {});
   bullet::SolverSettings settings;
   settings.integrator = Integrator::implicit_euler;
   settings.links = {2000.0, 0.2};
   settings.drag = 0.005;
+  settings.contact_iterations = contact_iterations;
   bullet::SoftBodySolver plugin(settings);
   test::BulletWorld bullet(&plugin, kGravity, 0.005);
   btSoftBody* soft = bullet.add_soft(test::soft_body(bullet.world->getWorldInfo(), cloth, margin));
   soft->m_cfg.kDF = 1.0;  // μ = kDF × the rigid body's friction (compare/README.md §16.3)
+  bullet.add_rigid(std::make_unique<btBoxShape>(btVector3(2, 0.5, 2)), 0, btVector3(0, -0.5, 0),
+                   0.5);
   btRigidBody* ball = bullet.add_rigid(std::make_unique<btSphereShape>(radius), mass,
-                                       btVector3(0, radius + margin, 0), 0.5);
+                                       btVector3(-0.25, radius + 3 * margin, 0), 0.5);
+  DrapedRoll run;
+  const auto step = [&] {
+    bullet.world->stepSimulation(kStep, 0);
+    bullet.world->getWorldInfo().m_sparsesdf.GarbageCollect();
+    const Eigen::Matrix3Xd x = nodes(*soft);
+    const btVector3 p = ball->getCenterOfMassPosition();
+    const Vector3d centre(p.x(), p.y(), p.z());
+    double nearest = 1e9, under = -1e9;
+    for (int i = 0; i < x.cols(); ++i) {
+      const Vector3d d = x.col(i) - centre;
+      nearest = std::min(nearest, d.norm());
+      if (std::hypot(d.x(), d.z()) < 0.25 * radius) under = std::max(under, x(1, i));
+    }
+    run.deepest = std::max(run.deepest, radius - nearest);
+    run.widest = std::max(run.widest, nearest - radius - margin);
+    run.above = std::min(run.above, p.y() - radius - under);
+    run.floor_gap = std::min(run.floor_gap, p.y() - radius);
+    return x.allFinite() && std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+  };
   ball->setDamping(0.99, 0.99);
-  for (int step = 0; step < 1024; ++step) bullet.world->stepSimulation(kStep, 0);
+  for (int s = 0; s < 256; ++s) step();
   ball->setDamping(0, 0);
   ball->setLinearVelocity(btVector3(speed, 0, 0));
   ball->setAngularVelocity(btVector3(0, 0, -speed / radius));  // rolling without slipping
-
   const auto total = [&] {
     return plugin.world(soft).energy().total() + rigid_energy(*ball, kGravity);
   };
-  bullet.world->stepSimulation(kStep, 0);
-  const double start = total();
-  double highest = start, rise = 0.0, lowest = start;
-  int touching = 0, finite = 0;
-  const int steps = 1024;
-  for (int step = 1; step <= steps; ++step) {
-    bullet.world->stepSimulation(kStep, 0);
-    bullet.world->getWorldInfo().m_sparsesdf.GarbageCollect();
+  step();
+  run.widest = -1e9;  // in contact from here on (put down from 1 cm above the band)
+  run.start = run.highest = total();
+  double lowest = run.start;
+  run.steps = steps;
+  for (int s = 1; s <= steps; ++s) {
+    run.finite += step();
     bool ball_contact = false;
     for (int c = 0; c < soft->m_rcontacts.size(); ++c)
       ball_contact = ball_contact || soft->m_rcontacts[c].m_cti.m_colObj == ball;
-    touching += ball_contact;
-    const Eigen::Matrix3Xd x = nodes(*soft);
-    const btVector3 p = ball->getCenterOfMassPosition();
-    finite += x.allFinite() && std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
+    run.touching += ball_contact;
     const double e = total();
     lowest = std::min(lowest, e);
-    rise = std::max(rise, e - lowest);  // growth since the lowest energy so far
-    highest = std::max(highest, e);
+    run.rise = std::max(run.rise, e - lowest);  // growth since the lowest energy so far
+    run.highest = std::max(run.highest, e);
   }
-  const btVector3 p = ball->getCenterOfMassPosition();
+  run.end = total();
+  run.x = ball->getCenterOfMassPosition().x();
+  return run;
+}
+
+// 3. The issue's sphere rolling across a draped cloth (roll_on_a_draped_cloth, 1 s), with the
+// default 8 contact sweeps. The cloth lies between a heavy dynamic body and a static one, the
+// case the shock propagation of compare/README.md §16.3 is for: without it the sphere (1000
+// times a node's mass) pressed its nodes into the floor's band and sank to 1.7 mm over the
+// floor; 512 sweeps were needed for the height this run gets with 8 (§16.6). Checked at every
+// step and why the bounds are what they are:
+// - both finite;
+// - in contact: the sphere never more than 0.1 mm outside the band of the nearest node
+//   (measured 0.03 mm: it hops over the rows of nodes, since resting between four of them it
+//   sinks r − √(r² − a²/2) = 1.7 mm into their band and rolling over a row lifts it by that),
+//   and among Bullet's contacts at 99% of the steps (measured 1018 of 1024; 630 without shock
+//   propagation);
+// - never through the cloth: no node inside the sphere (0.1 mm allowed; measured: the nearest
+//   4.8 mm outside), its bottom above the nodes under it (within r/4 of its centre; measured
+//   3.2 mm), and above the floor by at least 7.5 mm: the nodes rest at the band's 5 mm, the
+//   sphere a band higher less the 1.7 mm sink (8.3 mm; measured 8.2 mm);
+// - no growth of the total mechanical energy (cloth, the sphere's translation, rotation and
+//   gravity) over its value at the start nor at any time over its lowest value so far, by more
+//   than 1 mJ (0.1% of the run's 0.89 J): the contacts are inelastic and the cloth damped, so it
+//   may only fall; what can give some back is the rigid body's symplectic Euler, whose discrete
+//   energy oscillates by up to M |g| h |v| per step (2.4 mJ at |v| = 0.5 m/s, less for the small
+//   vertical speeds of the hops). Measured: no rise over the start, 0.23 mJ over the lowest.
+TEST(BulletPlugin, SphereRollsAcrossADrapedCloth) {
+  const DrapedRoll r = roll_on_a_draped_cloth(8, 1024);
   std::printf(
-      "start %.6f J, highest %.6f J, largest rise %.3g J, end %.6f J; ball at %.4f %.4f, "
-      "touching %d of %d steps\n",
-      start, highest, rise, total(), p.x(), p.y(), touching, steps);
-  // Tolerance: growth of the total (cloth + ball) mechanical energy, at any time over its lowest
-  // value so far, below 1 mJ, 0.25% of the run's 0.4 J. The contacts are inelastic and the cloth
-  // damped, so the energy may only fall; what can give some back is the separation speed that
-  // removes a penetration (compare/README.md §16.3) and the rigid body's symplectic Euler, whose
-  // discrete energy oscillates by up to M |g| h |v| = 2.4 mJ per step here. Measured: 0.05 mJ.
-  EXPECT_EQ(finite, steps);
-  EXPECT_EQ(touching, steps);
-  EXPECT_LE(highest, start + 1e-3);
-  EXPECT_LE(rise, 1e-3);
-  EXPECT_LT(total(), start);
-  EXPECT_GT(p.x(), 0.3);  // it rolled across, from x = 0
+      "start %.6f J, highest %.6f J, largest rise %.3g J, end %.6f J; ball at x %.4f; touching "
+      "%d of %d steps, widest gap %.3g m; deepest node inside %.3g m; bottom over the nodes "
+      "under it %.4f m, over the floor %.4f m\n",
+      r.start, r.highest, r.rise, r.end, r.x, r.touching, r.steps, r.widest, r.deepest, r.above,
+      r.floor_gap);
+  EXPECT_EQ(r.finite, r.steps);
+  EXPECT_LE(r.widest, 1e-4);
+  EXPECT_GE(r.touching, 0.99 * r.steps);
+  EXPECT_LE(r.deepest, 1e-4);
+  EXPECT_GT(r.above, 0.0);
+  EXPECT_GE(r.floor_gap, 7.5e-3);
+  EXPECT_LE(r.highest, r.start + 1e-3);
+  EXPECT_LE(r.rise, 1e-3);
+  EXPECT_LT(r.end, r.start);
+  EXPECT_GT(r.x, 0.0);  // it rolled across, from x = −0.25 m
 }
 
 // 4. Bodies added and removed while the world runs are picked up at the next step; a body's own
