@@ -69,8 +69,8 @@ if(RESSORT_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# Installation: find_package(ressort) gives ressort::engine, and ressort::meshes and
-# ressort::scene when they were built (one export set, ressortTargets; their headers are
+# Installation: find_package(ressort) gives ressort::engine, and ressort::meshes,
+# ressort::scene and ressort::bullet when they were built (one export set, ressortTargets; their headers are
 # installed next to the engine's). tests/consumer is an outside project that checks it.
 include(CMakePackageConfigHelpers)
 install(EXPORT ressortTargets NAMESPACE ressort:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ressort)

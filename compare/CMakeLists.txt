@@ -97,4 +97,9 @@ target_include_directories(ressort_bullet
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/bullet_plugin)
 target_link_libraries(ressort_bullet PUBLIC ressort::engine PkgConfig::BULLET_FLOAT64
-                      PRIVATE ressort_warnings)
+                      PRIVATE $<BUILD_INTERFACE:ressort_warnings>)
+# Installed with the engine (find_package(ressort) then ressort::bullet, for a game that already
+# runs Bullet): its headers only, ressort::compare stays in the build tree. The package's config
+# recreates PkgConfig::BULLET_FLOAT64 (engine/cmake/ressortConfig.cmake.in).
+install(TARGETS ressort_bullet EXPORT ressortTargets)
+install(DIRECTORY include/ressort/bullet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ressort)

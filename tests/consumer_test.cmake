@@ -6,7 +6,7 @@
 # Steps: `cmake --install BUILD_DIR --prefix WORK_DIR/prefix`; the README's embedding example
 # (between <!-- embedding-example:begin --> and <!-- embedding-example:end -->) extracted into
 # WORK_DIR/readme_example.cpp; tests/consumer configured with CMAKE_PREFIX_PATH=WORK_DIR/prefix,
-# built, and its three programs run. Any failure is a FATAL_ERROR (the test fails).
+# built, and its programs run (the Bullet plugin's example too when the package has it). Any failure is a FATAL_ERROR (the test fails).
 cmake_minimum_required(VERSION 3.25)
 
 foreach(var BUILD_DIR SOURCE_DIR WORK_DIR GENERATOR)
@@ -79,7 +79,8 @@ ressort_run("configure tests/consumer"
   -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
   -DCMAKE_BUILD_TYPE=${BUILD_TYPE} ${cxx_args}
   "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}"
-  -DRESSORT_README_EXAMPLE=${example})
+  -DRESSORT_README_EXAMPLE=${example}
+  -DRESSORT_BULLET_EXAMPLE=${SOURCE_DIR}/compare/examples/trampoline.cpp)
 file(STRINGS ${consumer_build}/CMakeCache.txt ressort_dir REGEX "^ressort_DIR:")
 string(FIND "${ressort_dir}" "${prefix}/" in_prefix)
 if(NOT in_prefix GREATER -1)
@@ -99,4 +100,8 @@ endif()
 # The example gets the same cloth as argv[1] (a fragment wrapped in main() ignores it).
 ressort_run("readme_example" ${consumer_build}/readme_example
             ${SOURCE_DIR}/meshes/models/cloth_quad_16x16.obj)
-message(STATUS "consumer test: the installed package builds and runs the three consumers")
+# The Bullet plugin's example, when the build had it (RESSORT_BUILD_COMPARE).
+if(EXISTS ${consumer_build}/bullet_consumer)
+  ressort_run("bullet_consumer" ${consumer_build}/bullet_consumer)
+endif()
+message(STATUS "consumer test: the installed package builds and runs the consumers")

@@ -18,6 +18,13 @@ target_link_libraries(engine_consumer PRIVATE ressort::engine)
 add_executable(meshes_consumer meshes_main.cpp)
 target_link_libraries(meshes_consumer PRIVATE ressort::meshes)
 
+# The Bullet plugin's example (compare/examples/trampoline.cpp), when the package has the plugin.
+set(RESSORT_BULLET_EXAMPLE "" CACHE FILEPATH "The plugin's example to build (optional)")
+if(RESSORT_BULLET_EXAMPLE AND TARGET ressort::bullet)
+  add_executable(bullet_consumer ${RESSORT_BULLET_EXAMPLE})
+  target_link_libraries(bullet_consumer PRIVATE ressort::bullet)
+endif()
+
 # The README's embedding example (README.md, between the embedding-example markers), extracted by
 # consumer_test.cmake into readme_example.cpp, so the README cannot drift from the API.
 set(RESSORT_README_EXAMPLE "" CACHE FILEPATH "The README embedding example to build (optional)")

@@ -325,7 +325,7 @@ const BadCase bad_cases[] = {
     {"unknown_integrator", "semi-implicit-euler", "verlet",
      "unknown_integrator.json: /integrator: unknown integrator, got \"verlet\" (one of: "
      "explicit-euler, semi-implicit-euler, stormer-verlet, leapfrog, taylor2, midpoint, heun, "
-     "rk4, implicit-euler)"},
+     "rk4, implicit-euler, fast-mass-spring)"},
     {"unknown_top_key", "\"pins\"", "\"gravity\": [0, -9.81, 0], \"pins\"",
      "unknown_top_key.json: /gravity: unknown key, got [0,-9.81,0] (allowed keys: $schema, name, "
      "integrator, dt, duration, frame_rate, particles, pins, springs, mesh, forces, collision, "

@@ -418,7 +418,7 @@ TEST_F(OutputSafety, SigtermStopsStabilityAfterTheCurrentIntegrator) {
   EXPECT_EQ(m->status.rfind("interrupted by SIGTERM after ", 0), 0u) << m->status;
   const std::size_t rows = lines_of(work() / "s" / "stability.csv") - 1;
   EXPECT_GE(rows, 1u);
-  EXPECT_LT(rows, 9u);  // not every integrator
+  EXPECT_LT(rows, 10u);  // not every integrator
 }
 
 TEST_F(OutputSafety, SigintDuringACompareOrSweepKeepsThePreviousOutputs) {

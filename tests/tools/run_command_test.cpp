@@ -198,7 +198,7 @@ TEST_F(RunCommand, ListIntegrators) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out,
             "explicit-euler\nsemi-implicit-euler\nstormer-verlet\nleapfrog\ntaylor2\nmidpoint\n"
-            "heun\nrk4\nimplicit-euler\n");
+            "heun\nrk4\nimplicit-euler\nfast-mass-spring\n");
   EXPECT_TRUE(r.err.empty());
   EXPECT_TRUE(work_is_empty());
 }

@@ -253,7 +253,7 @@ TEST_F(RunCommand, SlurmRunsTheSweepAsAJobArrayAndMergesIt) {
   const std::string problem = cluster.start();
   ASSERT_TRUE(problem.empty()) << problem;
 
-  // 9 schemes x 3 steps over 2 s of the chain: about a second per shard.
+  // 10 schemes x 3 steps over 2 s of the chain: about a second per shard.
   const std::string scene = quote((scenes_dir / "hanging_chain.json").string());
   const std::string common = " --set /duration=2 --halvings 2 --repeats 1";
   const fs::path plain = work() / "plain", sharded = work() / "sweep";

@@ -30,7 +30,7 @@ std::map<std::string, std::vector<std::string>> read_study(const fs::path& csv) 
 
 void expect_study_matches_theory(const fs::path& csv) {
   const auto rows = read_study(csv);
-  ASSERT_EQ(rows.size(), 9u);
+  ASSERT_EQ(rows.size(), 10u);
   // The bisection stops at 1% and reports the stable end, so the ratio lies in [0.99, 1] when the
   // prediction is right; 3% is the bound.
   for (const char* name : {"semi-implicit-euler", "leapfrog", "stormer-verlet", "rk4"}) {
@@ -43,8 +43,10 @@ void expect_study_matches_theory(const fs::path& csv) {
     EXPECT_TRUE(rows.at(name).at(5).empty()) << name;
     EXPECT_NE(rows.at(name).at(8).find("unstable at every h"), std::string::npos) << name;
   }
-  EXPECT_NE(rows.at("implicit-euler").at(8).find("stable at 100x the leapfrog limit"),
-            std::string::npos);
+  for (const char* name : {"implicit-euler", "fast-mass-spring"}) {
+    EXPECT_NE(rows.at(name).at(8).find("stable at 100x the leapfrog limit"), std::string::npos)
+        << name;
+  }
 }
 
 // The oscillator as shipped (10% stretch) and at 1 µm from rest. The shipped one is the case

@@ -65,16 +65,16 @@ TEST_F(RunCommand, SweepOrdersOnTheOscillatorMatchTheory) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const fs::path dir = work() / "out" / "oscillator_sweep";
   const auto orders = read_orders(dir / "orders.csv");
-  ASSERT_EQ(orders.size(), 9u);
+  ASSERT_EQ(orders.size(), 10u);
   expect_orders_match_theory(
       orders, {"explicit-euler", "semi-implicit-euler", "stormer-verlet", "leapfrog", "taylor2",
-               "midpoint", "heun", "rk4", "implicit-euler"});
+               "midpoint", "heun", "rk4", "implicit-euler", "fast-mass-spring"});
   // Printed too.
   EXPECT_NE(r.out.find("order(max)"), std::string::npos) << r.out;
 
-  // 9 schemes × 10 steps; unstable points are listed with their step, not scored.
+  // 10 schemes × 10 steps; unstable points are listed with their step, not scored.
   const std::vector<std::string> lines = read_lines(dir / "work_precision.csv");
-  ASSERT_EQ(lines.size(), 91u);
+  ASSERT_EQ(lines.size(), 101u);
   EXPECT_EQ(lines[0], kHeader);
   int unstable = 0, roundoff = 0;
   for (std::size_t k = 1; k < lines.size(); ++k) {
@@ -91,8 +91,8 @@ TEST_F(RunCommand, SweepOrdersOnTheOscillatorMatchTheory) {
     }
     EXPECT_EQ(steps, std::lround(2.0 / dt)) << lines[k];
     // Force evaluations per step: 4 for rk4, 2 for the RK2 pair, 1 for the others (+1 for the
-    // first step of every explicit scheme: the accepted state's a(x, v) is reused, engine/README.md
-    // §16).
+    // first step of every explicit scheme and fast mass-spring: the accepted state's a(x, v) is
+    // reused, engine/README.md §16).
     const long evals = std::stol(f[4]);
     const long per_step = f[1] == "rk4" ? 4 : (f[1] == "midpoint" || f[1] == "heun") ? 2 : 1;
     const bool multistep = f[1] != "implicit-euler";
@@ -130,7 +130,7 @@ TEST_F(RunCommand, SweepResultsDoNotDependOnTheThreadCountOrOnSharding) {
   const Result merged = ressort("sweep --merge s2 s3 s1 --out m");
   ASSERT_EQ(merged.exit_code, 0) << merged.err;
   const auto reference = without_timing(work() / "t1" / "work_precision.csv");
-  ASSERT_EQ(reference.size(), 37u);  // 9 schemes × 4 steps + header
+  ASSERT_EQ(reference.size(), 41u);  // 10 schemes × 4 steps + header
   EXPECT_EQ(without_timing(work() / "t2" / "work_precision.csv"), reference);
   EXPECT_EQ(without_timing(work() / "m" / "work_precision.csv"), reference);
   EXPECT_EQ(read_text(work() / "m" / "orders.csv"), read_text(work() / "t1" / "orders.csv"));
