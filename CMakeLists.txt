@@ -60,6 +60,7 @@ endif()
 if(RESSORT_BUILD_PLAYGROUND)
   # Not through tools/CMakeLists.txt: that one needs the Bullet chain, the playground only scene.
   add_subdirectory(tools/playground)
+  add_subdirectory(tools/game)  # ressort-jelly-game, on the playground's pieces
 endif()
 message(STATUS "ressort: meshes ${RESSORT_BUILD_MESHES}, scene ${RESSORT_BUILD_SCENE}, "
                "compare ${RESSORT_BUILD_COMPARE}, tools ${RESSORT_BUILD_TOOLS}, "

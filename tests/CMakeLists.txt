@@ -45,6 +45,7 @@ if(RESSORT_BUILD_TOOLS)
 endif()
 if(RESSORT_BUILD_PLAYGROUND)
   add_subdirectory(playground)  # the headless mode's screenshot against the projected particles
+  add_subdirectory(game)  # the jelly game's recorded replay, with and without GL
 endif()
 add_subdirectory(benchmarks)
 

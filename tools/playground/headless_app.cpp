@@ -10,6 +10,7 @@
 #include "camera.hpp"
 #include "frame_stats.hpp"
 #include "headless_context.hpp"
+#include "headless_imgui.hpp"
 #include "input_log.hpp"
 #include "panel.hpp"
 #include "png_file.hpp"
@@ -18,29 +19,6 @@
 #include "view.hpp"
 
 namespace ressort::playground {
-namespace {
-
-/// ImGui with its OpenGL 3 renderer only: no platform backend, the display size and the frame
-/// time are set by hand.
-struct HeadlessImGui {
-  HeadlessImGui(int width, int height) {
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    ImGuiIO& io = ImGui::GetIO();
-    io.IniFilename = nullptr;  // a headless run leaves no imgui.ini behind
-    io.DisplaySize = ImVec2(static_cast<float>(width), static_cast<float>(height));
-    ImGui::StyleColorsDark();
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-  }
-  ~HeadlessImGui() {
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui::DestroyContext();
-  }
-  HeadlessImGui(const HeadlessImGui&) = delete;
-  HeadlessImGui& operator=(const HeadlessImGui&) = delete;
-};
-
-}  // namespace
 
 int run_headless(const Options& options, Simulation& sim) {
   std::unique_ptr<HeadlessContext> context;
@@ -62,10 +40,10 @@ int run_headless(const Options& options, Simulation& sim) {
   FrameStats stats;
   const std::string renderer_name = context->renderer();
   std::optional<Recording> recording;
-  if (!options.replay.empty()) recording = read_recording(options.replay);
+  if (!options.replay.empty()) recording = read_recording(options.replay, playground_header);
   std::unique_ptr<InputRecorder> recorder;
   if (!options.record.empty()) {
-    recorder = std::make_unique<InputRecorder>(options.record);
+    recorder = std::make_unique<InputRecorder>(options.record, playground_header);
     sim.record_to(recorder.get());
   }
   const std::int64_t frames = recording ? recording->frames : options.frames.value_or(60);

@@ -139,9 +139,14 @@ void Renderer::release(Buffers& b) {
 }
 
 void Renderer::set_colliders(const scene::Scene& scene, const Eigen::AlignedBox3d& bounds) {
+  set_colliders(scene.model.colliders, bounds);
+}
+
+void Renderer::set_colliders(const std::vector<Collider>& colliders,
+                             const Eigen::AlignedBox3d& bounds) {
   for (ColliderBuffers& c : colliders_) release(c.buffers);
   colliders_.clear();
-  for (const Collider& collider : scene.model.colliders) {
+  for (const Collider& collider : colliders) {
     const TriangleMesh mesh = collider_mesh(collider, bounds);
     ColliderBuffers c;
     make_buffers(c.buffers.vao, c.buffers.positions, c.buffers.normals);
@@ -207,10 +212,14 @@ void Renderer::draw(const World& world, const Eigen::Matrix4f& view_projection,
   // Colliders: grey, checkered every 0.25 m so a floor shows depth and motion over it.
   glUniform1i(u_two_sided_, 0);
   glUniform1f(u_checker_, 0.25f);
-  glUniform3f(u_front_, 0.55f, 0.57f, 0.6f);
   const double t = world.time();
-  for (const ColliderBuffers& c : colliders_) {
-    const Eigen::Vector3d offset = c.velocity * t;
+  for (std::size_t k = 0; k < colliders_.size(); ++k) {
+    const ColliderBuffers& c = colliders_[k];
+    const std::array<float, 3> grey = {0.55f, 0.57f, 0.6f};
+    const std::array<float, 3>& rgb = k < collider_colours_.size() ? collider_colours_[k] : grey;
+    glUniform3f(u_front_, rgb[0], rgb[1], rgb[2]);
+    const Eigen::Vector3d offset =
+        k < collider_offsets_.size() ? collider_offsets_[k] : Eigen::Vector3d(c.velocity * t);
     glUniform3f(u_offset_, static_cast<float>(offset.x()), static_cast<float>(offset.y()),
                 static_cast<float>(offset.z()));
     glBindVertexArray(c.buffers.vao);
@@ -222,9 +231,11 @@ void Renderer::draw(const World& world, const Eigen::Matrix4f& view_projection,
   glUniform3f(u_offset_, 0.0f, 0.0f, 0.0f);
   glUniform1i(u_two_sided_, 1);
   glUniform1f(u_checker_, 0.0f);
-  glUniform3f(u_front_, 0.93f, 0.5f, 0.22f);
-  glUniform3f(u_back_, 0.35f, 0.62f, 0.85f);
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    const Tint tint =
+        k < body_tints_.size() ? body_tints_[k] : Tint{{0.93f, 0.5f, 0.22f}, {0.35f, 0.62f, 0.85f}};
+    glUniform3f(u_front_, tint.front[0], tint.front[1], tint.front[2]);
+    glUniform3f(u_back_, tint.back[0], tint.back[1], tint.back[2]);
     const Buffers& b = body_buffers_[k];
     std::vector<float>& positions = positions_[k];
     normals_.resize(positions.size());
@@ -267,17 +278,28 @@ void Renderer::draw(const World& world, const Eigen::Matrix4f& view_projection,
           static_cast<float>(point.x()),        static_cast<float>(point.y()),
           static_cast<float>(point.z()),        static_cast<float>(grab_target->x()),
           static_cast<float>(grab_target->y()), static_cast<float>(grab_target->z())};
-      upload(line_.positions, line, GL_STREAM_DRAW);
-      upload(line_.normals, std::vector<float>(6, 0.0f), GL_STREAM_DRAW);
-      glUniform1i(u_flat_, 1);
-      glUniform3f(u_front_, 1.0f, 1.0f, 1.0f);
-      glDisable(GL_DEPTH_TEST);
-      glBindVertexArray(line_.vao);
-      glDrawArrays(GL_LINES, 0, 2);
-      glEnable(GL_DEPTH_TEST);
+      draw_lines(line);
     }
   }
+  if (!overlay_.empty()) {
+    std::vector<float> lines;
+    for (const Eigen::Vector3d& p : overlay_) {
+      for (int c = 0; c < 3; ++c) lines.push_back(static_cast<float>(p[c]));
+    }
+    draw_lines(lines);
+  }
   glBindVertexArray(0);
+}
+
+void Renderer::draw_lines(const std::vector<float>& ends) {
+  upload(line_.positions, ends, GL_STREAM_DRAW);
+  upload(line_.normals, std::vector<float>(ends.size(), 0.0f), GL_STREAM_DRAW);
+  glUniform1i(u_flat_, 1);
+  glUniform3f(u_front_, 1.0f, 1.0f, 1.0f);
+  glDisable(GL_DEPTH_TEST);
+  glBindVertexArray(line_.vao);
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(ends.size() / 3));
+  glEnable(GL_DEPTH_TEST);
 }
 
 }  // namespace ressort::playground

@@ -8,11 +8,13 @@
 #include <Eigen/Core>
 #include <array>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <epoxy/gl.h>
 
 #include "collider_mesh.hpp"
+#include "ressort/collider.hpp"
 #include "ressort/scene/scene.hpp"
 #include "ressort/world.hpp"
 
@@ -32,6 +34,28 @@ class Renderer {
   /// The colliders of `scene` (at their t = 0 poses; moving ones are offset by velocity · t when
   /// drawn), sized for a scene within `bounds`.
   void set_colliders(const scene::Scene& scene, const Eigen::AlignedBox3d& bounds);
+  /// The same for colliders a program made itself (the jelly game's course).
+  void set_colliders(const std::vector<Collider>& colliders, const Eigen::AlignedBox3d& bounds);
+  /// Where each collider is drawn, as a translation of its t = 0 shape (m), in set_colliders'
+  /// order: for colliders a program places with World::set_collider_pose. Empty (the default):
+  /// velocity · t.
+  void set_collider_offsets(std::vector<Eigen::Vector3d> offsets) {
+    collider_offsets_ = std::move(offsets);
+  }
+
+  /// Colours, 0–1 RGB: a body's two sides, by world.bodies() index, and a collider's, by
+  /// set_colliders index; a body or collider without one keeps the default (orange and blue
+  /// sides, grey colliders).
+  struct Tint {
+    std::array<float, 3> front;
+    std::array<float, 3> back;
+  };
+  void set_body_tints(std::vector<Tint> tints) { body_tints_ = std::move(tints); }
+  void set_collider_colours(std::vector<std::array<float, 3>> colours) {
+    collider_colours_ = std::move(colours);
+  }
+  /// Line segments drawn over everything in white (pairs of end points, m): an aim, a guide.
+  void set_overlay_lines(std::vector<Eigen::Vector3d> ends) { overlay_ = std::move(ends); }
 
   /// Draws the world into the current framebuffer's w × h viewport. `grab_target`: where the
   /// mouse spring pulls (m), drawn as a line to the grabbed point.
@@ -53,6 +77,8 @@ class Renderer {
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   };
   void sync_bodies(const World& world);
+  /// White segments (pairs of end points, 3 floats each), over everything.
+  void draw_lines(const std::vector<float>& ends);
   static void release(Buffers& buffers);
 
   GLuint program_ = 0;
@@ -62,6 +88,10 @@ class Renderer {
   std::vector<Buffers> body_buffers_;
   std::vector<ColliderBuffers> colliders_;
   Buffers line_;
+  std::vector<Eigen::Vector3d> collider_offsets_;
+  std::vector<Tint> body_tints_;
+  std::vector<std::array<float, 3>> collider_colours_;
+  std::vector<Eigen::Vector3d> overlay_;
   std::vector<std::vector<float>> positions_;
   std::vector<float> normals_;
 };

@@ -129,7 +129,7 @@ int run_window(const Options& options, Simulation& sim) {
   int exit_code = exit_ok;
   std::unique_ptr<InputRecorder> recorder;
   if (!options.record.empty()) {
-    recorder = std::make_unique<InputRecorder>(options.record);
+    recorder = std::make_unique<InputRecorder>(options.record, playground_header);
     sim.record_to(recorder.get());
   }
   {
