@@ -1,24 +1,11 @@
 #include "game_options.hpp"
 
-#include <charconv>
 #include <string_view>
 
 namespace ressort::game {
-namespace {
 
+using playground::parse_int;
 using playground::UsageError;
-
-int parse_int(std::string_view flag, std::string_view text, int min, int max) {
-  int value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc{} || end != text.data() + text.size() || value < min || value > max) {
-    throw UsageError(std::string(flag) + " wants an integer in [" + std::to_string(min) + ", " +
-                     std::to_string(max) + "], got '" + std::string(text) + "'");
-  }
-  return value;
-}
-
-}  // namespace
 
 std::string game_usage() {
   return "usage: ressort-jelly-game [options]\n"
@@ -61,11 +48,7 @@ GameOptions parse_game_options(int argc, char** argv) {
     } else if (arg == "--replay") {
       options.replay = value();
     } else if (arg == "--size") {
-      const std::string_view size = value();
-      const auto x = size.find('x');
-      if (x == std::string_view::npos) throw UsageError("--size wants WxH, e.g. 960x540");
-      options.width = parse_int(arg, size.substr(0, x), 16, 8192);
-      options.height = parse_int(arg, size.substr(x + 1), 16, 8192);
+      playground::parse_size(value(), options.width, options.height);
     } else {
       throw UsageError("unknown argument '" + std::string(arg) + "' (see --help)");
     }

@@ -3,9 +3,6 @@
 // GL comes from libepoxy: GLFW must not include the system's GL header, or epoxy's clashes.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_opengl3.h>
-#include <epoxy/gl.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -16,6 +13,7 @@
 #include "game_hud.hpp"
 #include "game_log.hpp"
 #include "game_view.hpp"
+#include "imgui_window.hpp"
 
 namespace ressort::game {
 namespace {
@@ -62,30 +60,14 @@ class Mouse {
 
 int run_window(const GameOptions& options, Game& game) {
   using namespace playground;
-  if (!glfwInit()) {
-    std::cerr << "ressort-jelly-game: cannot open a window (no display?); try --headless\n";
+  std::unique_ptr<ImGuiWindow> app;
+  try {
+    app = std::make_unique<ImGuiWindow>(options.width, options.height, "ressort jelly game");
+  } catch (const NoContextError& e) {
+    std::cerr << "ressort-jelly-game: " << e.what() << '\n';
     return exit_no_context;
   }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
-  GLFWwindow* window =
-      glfwCreateWindow(options.width, options.height, "ressort jelly game", nullptr, nullptr);
-  if (window == nullptr) {
-    std::cerr << "ressort-jelly-game: cannot make an OpenGL 3.3 core window\n";
-    glfwTerminate();
-    return exit_no_context;
-  }
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(1);
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the folder it was started from
-  ImGui::StyleColorsDark();
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
+  GLFWwindow* window = app->get();
   std::unique_ptr<InputRecorder> recorder;
   if (!options.record.empty()) {
     recorder = std::make_unique<InputRecorder>(options.record, game_header);
@@ -105,10 +87,7 @@ int run_window(const GameOptions& options, Game& game) {
     double last = now_s();
     for (std::int64_t frame = 0; !glfwWindowShouldClose(window); ++frame) {
       if (options.frames && frame >= *options.frames) break;
-      glfwPollEvents();
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
+      app->begin_frame();
       if (!ImGui::GetIO().WantCaptureKeyboard) {
         if (pressed(GLFW_KEY_ESCAPE)) glfwSetWindowShouldClose(window, GLFW_TRUE);
         if (pressed(GLFW_KEY_R)) {
@@ -133,21 +112,15 @@ int run_window(const GameOptions& options, Game& game) {
       int width = 0, height = 0;
       glfwGetFramebufferSize(window, &width, &height);
       if (width > 0 && height > 0) view.draw(game, width, height);
-      ImGui::Render();
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      app->render_imgui();
       stats.add(t1 - t0, now_s() - t1);  // drawing without the swap, which waits for the display
-      glfwSwapBuffers(window);
+      app->swap();
     }
   }
   if (recorder) {
     game.record_to(nullptr);
     recorder->finish(game.played(), state_hash(game.world()));
   }
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  glfwDestroyWindow(window);
-  glfwTerminate();
   return exit_ok;
 }
 

@@ -27,6 +27,7 @@ add_library(ressort_playground STATIC
   renderer.cpp
   sidecar.cpp
   simulation.cpp
+  imgui_window.cpp
   window_app.cpp
   headless_app.cpp
 )

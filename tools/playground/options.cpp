@@ -4,7 +4,6 @@
 #include <string_view>
 
 namespace ressort::playground {
-namespace {
 
 int parse_int(std::string_view flag, std::string_view text, int min, int max) {
   int value = 0;
@@ -16,7 +15,12 @@ int parse_int(std::string_view flag, std::string_view text, int min, int max) {
   return value;
 }
 
-}  // namespace
+void parse_size(std::string_view text, int& width, int& height) {
+  const auto x = text.find('x');
+  if (x == std::string_view::npos) throw UsageError("--size wants WxH, e.g. 960x640");
+  width = parse_int("--size", text.substr(0, x), 16, 8192);
+  height = parse_int("--size", text.substr(x + 1), 16, 8192);
+}
 
 std::string usage() {
   return "usage: ressort-playground [FILE] [options]\n"
@@ -64,11 +68,7 @@ Options parse_options(int argc, char** argv, const std::filesystem::path& defaul
     } else if (arg == "--set") {
       options.sets.emplace_back(value());
     } else if (arg == "--size") {
-      const std::string_view size = value();
-      const auto x = size.find('x');
-      if (x == std::string_view::npos) throw UsageError("--size wants WxH, e.g. 960x640");
-      options.width = parse_int(arg, size.substr(0, x), 16, 8192);
-      options.height = parse_int(arg, size.substr(x + 1), 16, 8192);
+      parse_size(value(), options.width, options.height);
     } else if (!arg.empty() && arg[0] == '-') {
       throw UsageError("unknown option '" + std::string(arg) + "' (see --help)");
     } else if (have_file) {

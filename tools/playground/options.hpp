@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ressort::playground {
@@ -40,6 +41,11 @@ struct Options {
   double frame_dt = 1.0 / 60.0;      ///< headless: simulated time per frame, s
   bool help = false;                 ///< --help was given
 };
+
+/// An integer option's value in [min, max]; throws UsageError naming `flag` otherwise.
+int parse_int(std::string_view flag, std::string_view text, int min, int max);
+/// A `--size WxH` value (16–8192 each); throws UsageError.
+void parse_size(std::string_view text, int& width, int& height);
 
 /// The usage text.
 std::string usage();

@@ -3,8 +3,6 @@
 // GL comes from libepoxy: GLFW must not include the system's GL header, or epoxy's clashes.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_opengl3.h>
 #include <epoxy/gl.h>
 #include <imgui.h>
 
@@ -17,6 +15,7 @@
 
 #include "camera.hpp"
 #include "frame_stats.hpp"
+#include "imgui_window.hpp"
 #include "input_log.hpp"
 #include "panel.hpp"
 #include "renderer.hpp"
@@ -101,31 +100,15 @@ bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
 }  // namespace
 
 int run_window(const Options& options, Simulation& sim) {
-  if (!glfwInit()) {
-    std::cerr << "ressort-playground: cannot open a window (no display?); try --headless\n";
+  std::unique_ptr<ImGuiWindow> app;
+  try {
+    app = std::make_unique<ImGuiWindow>(options.width, options.height,
+                                        "ressort playground: " + sim.scene().name);
+  } catch (const NoContextError& e) {
+    std::cerr << "ressort-playground: " << e.what() << '\n';
     return exit_no_context;
   }
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
-  const std::string title = "ressort playground: " + sim.scene().name;
-  GLFWwindow* window =
-      glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
-  if (window == nullptr) {
-    std::cerr << "ressort-playground: cannot make an OpenGL 3.3 core window\n";
-    glfwTerminate();
-    return exit_no_context;
-  }
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(1);
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the folder it was started from
-  ImGui::StyleColorsDark();
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
-  ImGui_ImplOpenGL3_Init("#version 330 core");
+  GLFWwindow* window = app->get();
   int exit_code = exit_ok;
   std::unique_ptr<InputRecorder> recorder;
   if (!options.record.empty()) {
@@ -145,10 +128,7 @@ int run_window(const Options& options, Simulation& sim) {
     double last = now_s();
     for (std::int64_t frame = 0; !glfwWindowShouldClose(window); ++frame) {
       if (options.frames && frame >= *options.frames) break;
-      glfwPollEvents();
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
+      app->begin_frame();
 
       bool reset = false, step = false;
       if (!ImGui::GetIO().WantCaptureKeyboard) {
@@ -190,22 +170,16 @@ int run_window(const Options& options, Simulation& sim) {
         renderer.draw(sim.world(), camera.view_projection(static_cast<double>(width) / height),
                       camera.eye(), width, height, mouse.grab_target());
       }
-      ImGui::Render();
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      app->render_imgui();
       // Drawing time without the swap: the swap waits for the display's refresh.
       stats.add(t1 - t0, now_s() - t1);
-      glfwSwapBuffers(window);
+      app->swap();
     }
   }
   if (recorder) {
     sim.record_to(nullptr);
     recorder->finish(sim.played(), state_hash(sim.world()));
   }
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  glfwDestroyWindow(window);
-  glfwTerminate();
   return exit_code;
 }
 
