@@ -5,8 +5,10 @@ add_executable(game_tests game_test.cpp)
 target_link_libraries(game_tests PRIVATE ressort_jelly_game_logic GTest::gtest_main
                       ressort_warnings)
 target_compile_definitions(game_tests PRIVATE
-  RESSORT_GAME_REPLAY="${CMAKE_CURRENT_SOURCE_DIR}/fling_landing.rec")
-ressort_discover_tests(game_tests PROPERTIES LABELS game TIMEOUT 120)
+  RESSORT_GAME_REPLAY="${CMAKE_CURRENT_SOURCE_DIR}/fling_landing.rec"
+  RESSORT_GAME_FULL_RUN="${CMAKE_CURRENT_SOURCE_DIR}/full_run.rec")
+ressort_discover_tests(game_tests HEAVY JellyGame.FullRunReachesTheTargetInFourFlings
+                       PROPERTIES LABELS game TIMEOUT 120)
 
 # The executable, as a user runs it: logic only, then rendered headless through EGL (skipped,
 # exit 77, where no context can be made). lsan.supp: Mesa's libraries only, as the playground's.

@@ -1,6 +1,7 @@
-// The jelly game's logic without any GL (tools/game/game.hpp): the committed recording of a
-// fling and a landing replays to its recorded final state bit for bit, the fling gives the whole
-// jelly the aimed velocity, reset is a fresh game and a fall starts the jelly again.
+// The jelly game's logic without any GL (tools/game/game.hpp): the committed recordings (a fling
+// and a landing; the whole course to the target) replay to their recorded final states bit for
+// bit, the fling gives the whole jelly the aimed velocity, reset is a fresh game and a fall
+// starts the jelly again.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,7 +33,7 @@ void play(Game& game, int frames) {
   for (int k = 0; k < frames; ++k) game.frame(frame_dt);
 }
 
-/// Plays the whole recording; returns the game after it.
+/// Plays the whole recording.
 void replay(Game& game, const Recording& recording) {
   std::size_t next = 0;
   for (std::int64_t frame = 0; frame < recording.frames; ++frame) {
@@ -60,6 +61,25 @@ TEST(JellyGame, RecordedFlingAndLandingEndsInTheRecordedStateBitForBit) {
   EXPECT_GT(centre.y(), rising.center.y() + game.collider_offsets()[1].y());
   // Its speed is the platform's (at most 0.15 m · 2π / 5 s ≈ 0.19 m/s) and a little wobble.
   EXPECT_LT(game.jelly_velocity().norm(), 0.3);
+}
+
+TEST(JellyGame, FullRunReachesTheTargetInFourFlings) {
+  // The whole course: start, rising platform, through the curtain, the sliding platform, the
+  // target (tools/game/course.cpp). About 4 s in release: labelled heavy for the sanitizers.
+  const Recording recording = read_recording(RESSORT_GAME_FULL_RUN, ressort::game::game_header);
+  ASSERT_TRUE(recording.finished);
+  Game game;
+  replay(game, recording);
+  EXPECT_EQ(state_hash(game.world()), recording.hash);
+  const ressort::game::Score& score = game.score();
+  EXPECT_TRUE(score.reached);
+  EXPECT_EQ(score.flings, 4);
+  EXPECT_EQ(score.falls, 0);
+  EXPECT_EQ(score.blow_ups, 0);
+  EXPECT_GT(game.world().collision_stats().proximity, 0) << "the jelly met the curtain";
+  // 1000 − 100 per fling after the first − 10 per whole second (8 s to rest on the target).
+  EXPECT_EQ(score.points(), 1000 - 300 - 10 * static_cast<int>(score.time));
+  EXPECT_EQ(static_cast<int>(score.time), 8);
 }
 
 TEST(JellyGame, FlingGivesTheWholeJellyTheAimedVelocity) {

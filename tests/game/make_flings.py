@@ -10,15 +10,17 @@ script while recording:
     tests/game/make_flings.py 0.3 0.4 > /tmp/fling.script
     build/bin/ressort-jelly-game --no-render --replay /tmp/fling.script \\
         --record tests/game/fling_landing.rec
-    tests/game/make_flings.py 0.3 0.4 0.4 0.35 > /tmp/curtain.script
-    build/bin/ressort-jelly-game --no-render --replay /tmp/curtain.script \\
-        --record tests/game/through_curtain.rec
+    tests/game/make_flings.py 0.3 0.4 0.4 0.35 0.3 0.4 0.3 0.3 > /tmp/full.script
+    build/bin/ressort-jelly-game --no-render --replay /tmp/full.script \\
+        --record tests/game/full_run.rec
 """
 import sys
 
 pulls = [float(a) for a in sys.argv[1:]] or [0.3, 0.4]
 frame = "frame 0x1.1111111111111p-6"  # 1/60 s exactly as the game writes it
-centres = [(0.0, 0.25), (1.615, 0.5)]  # where the jelly rests before each fling, seen from +z
+# Where the jelly rests before each fling, seen from +z (m): on the start, the rising platform,
+# the one behind the curtain and the sliding one.
+centres = [(0.0, 0.25), (1.615, 0.5), (3.294, 0.35), (4.735, 0.6)]
 lines = ["ressort-jelly-game-input 1"]
 lines += [frame] * 30
 for k in range(len(pulls) // 2):

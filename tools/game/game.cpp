@@ -80,9 +80,11 @@ WorldSettings game_settings() {
   settings.integrator = Integrator::implicit_euler;
   settings.dt = 1.0 / 240.0;
   settings.max_substeps = 8;  // a frame slower than 1/30 s drops time rather than spiralling
-  // CG to 1e-6 instead of the studies' 1e-10: a game needs stable, not exact (engine/README.md
-  // §3.9); about half the iterations.
-  settings.solver.tolerance = 1e-6;
+  // CG to a relative residual of 1e-4, not the studies' 1e-10 (engine/README.md §3.9): the
+  // velocity change is off by about 1e-4 of itself, which nobody sees, and the guard still
+  // watches. On tests/game/through_curtain.rec: 25 iterations per solve instead of 57 (37 at
+  // 1e-6), the same landings; the CG is most of a frame's physics.
+  settings.solver.tolerance = 1e-4;
   settings.policy = BlowUpPolicy::reset_body;
   return settings;
 }
