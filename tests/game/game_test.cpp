@@ -90,9 +90,11 @@ TEST(JellyGame, FlingGivesTheWholeJellyTheAimedVelocity) {
   ASSERT_TRUE(game.press(at(centre.x(), centre.y())));
   game.drag(at(centre.x() - 0.3, centre.y() - 0.2));
   const Eigen::Vector3d dv = game.launch_velocity();
-  // Δv = −gain · pull, gain 9 /s (tools/game/course.hpp).
-  EXPECT_NEAR(dv.x(), 9.0 * 0.3, 1e-9);
-  EXPECT_NEAR(dv.y(), 9.0 * 0.2, 1e-9);
+  // Δv = −gain · pull (tools/game/course.hpp), well under the cap.
+  const double gain = game.course().sling.gain;
+  ASSERT_LT(gain * std::hypot(0.3, 0.2), game.course().sling.max_speed);
+  EXPECT_NEAR(dv.x(), gain * 0.3, 1e-9);
+  EXPECT_NEAR(dv.y(), gain * 0.2, 1e-9);
   EXPECT_NEAR(dv.z(), 0.0, 1e-12);
   const Eigen::Vector3d before = game.jelly_velocity();
   game.release();

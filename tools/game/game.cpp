@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "bodies.hpp"
 #include "recording.hpp"
@@ -249,7 +250,7 @@ void Game::frame(double frame_dt) {
     respawn_jelly();
     return;
   }
-  if (score_.reached) return;
+  if (score_.reached || target_index_ < 0) return;
   score_.time = world_.time();
   // On the target: above its top face (where it is now), slow, touching it.
   const Platform& target = course_.platforms[static_cast<std::size_t>(target_index_)];

@@ -74,7 +74,7 @@ class Game {
   /// and where each is now: the translation of its shape (m).
   const std::vector<Collider>& colliders() const { return collider_defs_; }
   std::vector<Eigen::Vector3d> collider_offsets() const;
-  /// Index into colliders() of the target platform.
+  /// Index into colliders() of the target platform (−1 if the course has none).
   int target_collider() const { return target_index_; }
   /// The pull being aimed: from the press point to the mouse's point (m), if aiming.
   struct Aim {

@@ -1,6 +1,10 @@
 #include "game_view.hpp"
 
+#include <array>
 #include <cmath>
+#include <utility>
+#include <variant>
+#include <vector>
 
 namespace ressort::game {
 namespace {
