@@ -31,10 +31,11 @@ struct Score {
   int points() const;
 };
 
-/// The internal step and integrator: implicit Euler at h = 1/240 s is stable for the jelly's
-/// 3000 N/m springs on particles of 1/64 kg (h ω_max ≈ 10, which the semi-implicit scheme
-/// would need h < 0.8 ms for) and for the curtain hit by it (engine/README.md §3.9), four steps
-/// a 60 Hz frame; a refused step resets that body only.
+/// The internal step and integrator: implicit Euler at h = 1/240 s, four steps a 60 Hz frame,
+/// stable at any h (engine/README.md §3.9). The bodies' ω_max (World::omega_max) is 1612 rad/s
+/// for the jelly, 1989 for the curtain and 1440 for the flag: h ω_max = 6.0–8.3, where
+/// semi-implicit Euler would need h < 2 / ω_max ≈ 1.0 ms (17 steps a frame, fewer allowed still
+/// with the springs' damping, §6.1). A refused step resets that body only (reset_body).
 WorldSettings game_settings();
 
 class Game {
