@@ -34,8 +34,8 @@ struct Score {
 /// The internal step and integrator: implicit Euler at h = 1/240 s, four steps a 60 Hz frame,
 /// stable at any h (engine/README.md §3.9). The bodies' ω_max (World::omega_max) is 1612 rad/s
 /// for the jelly, 1989 for the curtain and 1440 for the flag: h ω_max = 6.0–8.3, where
-/// semi-implicit Euler would need h < 2 / ω_max ≈ 1.0 ms (17 steps a frame, fewer allowed still
-/// with the springs' damping, §6.1). A refused step resets that body only (reset_body).
+/// semi-implicit Euler would need h < 2 / ω_max ≈ 1.0 ms (17 steps a frame, and a smaller h
+/// still with the springs' damping, §6.1). A refused step resets that body only (reset_body).
 WorldSettings game_settings();
 
 class Game {
