@@ -1,6 +1,7 @@
 # The jelly game (tools/game/): its logic alone, without GL — the committed replay ends in its
 # recorded state bit for bit, the fling's impulse, reset and respawn — and the executable replaying
-# the same recording with and without rendering. A few seconds in release.
+# the same recording with and without rendering. About 7 s in release and 55 s under the asan
+# preset, without the full run (6 s and 41 s), which is labelled heavy.
 add_executable(game_tests game_test.cpp)
 target_link_libraries(game_tests PRIVATE ressort_jelly_game_logic GTest::gtest_main
                       ressort_warnings)
