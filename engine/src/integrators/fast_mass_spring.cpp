@@ -20,20 +20,29 @@ Eigen::Vector3d projected(const forces::SpringFrame& f, const Spring& s) {
 
 bool FastMassSpring::matrix_is_current(double h) {
   if (factored_ && generation_ == dyn_.generation() && signature_.front() == h) return true;
-  const Model& model = dyn_.model();
-  std::vector<double> now;
-  now.reserve(2 + static_cast<std::size_t>(model.size()) + 2 * model.springs.size());
-  now.push_back(h);
-  now.push_back(model.viscous_drag);
-  for (int i = 0; i < model.size(); ++i) now.push_back(model.is_pinned(i) ? 0.0 : model.mass[i]);
-  for (const Spring& s : model.springs) {
-    now.push_back(s.stiffness);
-    now.push_back(s.damping);
-  }
   generation_ = dyn_.generation();
-  if (factored_ && now == signature_) return true;
-  signature_ = std::move(now);
-  return false;
+  // Compared in place, rewritten only on a difference: a game's input force changes the
+  // generation every frame, and that must cost neither an allocation nor a factorization.
+  const Model& model = dyn_.model();
+  const std::size_t size = 2 + static_cast<std::size_t>(model.size()) + 2 * model.springs.size();
+  bool same = factored_ && signature_.size() == size;
+  std::size_t k = 0;
+  auto record = [&](double value) {
+    if (same && signature_[k] != value) same = false;
+    if (!same) {
+      if (signature_.size() != size) signature_.resize(size);
+      signature_[k] = value;
+    }
+    ++k;
+  };
+  record(h);
+  record(model.viscous_drag);
+  for (int i = 0; i < model.size(); ++i) record(model.is_pinned(i) ? 0.0 : model.mass[i]);
+  for (const Spring& s : model.springs) {
+    record(s.stiffness);
+    record(s.damping);
+  }
+  return same;
 }
 
 void FastMassSpring::factor(double h) {
