@@ -25,6 +25,7 @@ add_library(ressort_engine
   src/forces/springs.cpp
   src/forces/spring_pass.cpp
   src/forces/wind.cpp
+  src/integrators/buffers.cpp
   src/integrators/explicit_euler.cpp
   src/integrators/semi_implicit_euler.cpp
   src/integrators/stormer_verlet.cpp

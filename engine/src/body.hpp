@@ -37,9 +37,7 @@ struct Body {
         surface(std::move(map)),
         buffers(model->size()),
         state(std::move(initial)),
-        touched(static_cast<std::size_t>(model->size()), 0),
-        reaction(Eigen::Matrix3Xd::Zero(3, model->size())),
-        scratch(3, model->size()) {
+        touched(static_cast<std::size_t>(model->size()), 0) {
     loads.surface = &surface;
     dynamics = std::make_unique<Dynamics>(*model, &loads, threads);
     for (int i = 0; i < model->size(); ++i)
@@ -128,8 +126,8 @@ struct Body {
   int contacts = 0;
   bool has_previous = false;
   mutable bool reaction_valid = false;
-  mutable Eigen::Matrix3Xd reaction;  // N
-  mutable Eigen::Matrix3Xd scratch;   // N
+  mutable Eigen::Matrix3Xd reaction;  // N, sized by the first contact_forces()
+  mutable Eigen::Matrix3Xd scratch;   // N, sized by the Dynamics::forces that writes it
   std::int64_t step_evaluations = 0;  // F(x, v) evaluations made by steps (not diagnostics)
   // Contact with other bodies and itself (BodyDef::collision); edges built when it is on.
   CollisionSettings collision;

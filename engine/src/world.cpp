@@ -195,6 +195,7 @@ struct World::Impl {
     Buffers& buf = b.buffers;
     State& next = b.next;
     buf.want_elastic = wants_energy();
+    buf.prepare(settings.integrator);
     // The integrator, chosen once per step (never per spring).
     switch (settings.integrator) {
       case Integrator::explicit_euler:
@@ -960,7 +961,7 @@ Energy World::energy(BodyId id) const {
 const Eigen::Matrix3Xd& World::contact_forces(BodyId id) const {
   const Body& b = impl_->body(id);
   if (b.reaction_valid) return b.reaction;
-  b.reaction.setZero();
+  b.reaction.setZero(3, b.model->size());  // sized on first use: most runs never ask
   if (b.has_previous && (b.contacts > 0 || b.collided_any)) {
     const State& before = b.next;
     b.dynamics->forces(before.x, before.v, b.scratch);

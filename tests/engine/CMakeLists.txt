@@ -10,6 +10,7 @@ add_executable(engine_tests
   hanging_chain_test.cpp
   guard_test.cpp
   determinism_test.cpp
+  buffers_test.cpp
   friction_test.cpp
   proximity_test.cpp
   contact_bodies_test.cpp

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -347,9 +348,11 @@ int run_command(const RunOptions& options) {
   }
 
   // Everything is validated before the disk is touched: bad input leaves no directory behind.
-  std::optional<scene::Scene> scene;
+  // Shared with the world, which steps the scene's network without copying it.
+  std::shared_ptr<scene::Scene> scene;
   try {
-    scene = scene::load_scene(options.scene, run_overrides(options));
+    scene =
+        std::make_shared<scene::Scene>(scene::load_scene(options.scene, run_overrides(options)));
     scene->settings.threads = engine_threads(options.threads);
     // No non-finite number reaches an output, whatever the guard settings (README.md, "The
     // command line"): with the scene's guard off, its bounds and energy-growth checks stay off
@@ -391,7 +394,7 @@ int run_command(const RunOptions& options) {
   }
   std::optional<World> world;
   try {
-    world.emplace(scene::make_world(*scene, scene->settings));
+    world.emplace(scene::make_world(scene, scene->settings));
   } catch (const std::exception& e) {
     // The loader validates what the engine needs; this is a second line of defence.
     return error(exit_bad_input,

@@ -20,9 +20,12 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
   const int nf = static_cast<int>(free_.size());
 
   // Sparsity pattern: explicit zeros in every block that any step may write — the diagonal block
-  // of each free particle and the blocks of each coupled pair of free particles. Built column by
-  // column into reserved space (no triplet list, no transposed copy: at 256² the triplets alone
-  // took 85 MB, engine/README.md §16); the block columns' neighbours sorted and unique.
+  // of each free particle and, A being symmetric, the lower block of each coupled pair of free
+  // particles (block row > block column; the solvers read the lower triangle only, and the upper
+  // entries of a diagonal block are stored but unread). Built column by column into reserved
+  // space (no triplet list, no transposed copy: at 256² the triplets alone took 85 MB, and the
+  // lower half holds 35 MB of the full matrix's 63, engine/README.md §16); the block columns'
+  // neighbours sorted and unique.
   std::vector<int> first(static_cast<std::size_t>(nf) + 1, 0), neighbours;
   auto for_each_pair = [&](auto&& f) {
     for (const Spring& s : model.springs) f(s.i, s.j);
@@ -34,8 +37,7 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
   auto reduced = [&](int i) { return reduced_[static_cast<std::size_t>(i)]; };
   for_each_pair([&](int i, int j) {
     if (reduced(i) < 0 || reduced(j) < 0) return;
-    ++first[static_cast<std::size_t>(reduced(i)) + 1];
-    ++first[static_cast<std::size_t>(reduced(j)) + 1];
+    ++first[static_cast<std::size_t>(std::min(reduced(i), reduced(j))) + 1];
   });
   for (int r = 0; r < nf; ++r) {
     ++first[static_cast<std::size_t>(r) + 1];  // the diagonal block
@@ -48,8 +50,8 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
   for_each_pair([&](int i, int j) {
     const int ri = reduced(i), rj = reduced(j);
     if (ri < 0 || rj < 0) return;
-    neighbours[static_cast<std::size_t>(fill[static_cast<std::size_t>(ri)]++)] = rj;
-    neighbours[static_cast<std::size_t>(fill[static_cast<std::size_t>(rj)]++)] = ri;
+    neighbours[static_cast<std::size_t>(fill[static_cast<std::size_t>(std::min(ri, rj))]++)] =
+        std::max(ri, rj);
   });
   Eigen::VectorXi per_column(3 * nf);
   std::vector<int> unique_end(static_cast<std::size_t>(nf));
@@ -117,7 +119,8 @@ void ImplicitEuler::solve(const Eigen::VectorXd& rhs, const SolverSettings& sett
       dv_ = ldlt_.solve(rhs);
       const double b = rhs.norm();
       stats.last_iterations = 0;
-      stats.last_error = b > 0.0 ? (A_ * dv_ - rhs).norm() / b : 0.0;
+      stats.last_error =
+          b > 0.0 ? (A_.selfadjointView<Eigen::Lower>() * dv_ - rhs).norm() / b : 0.0;
       if (ldlt_.info() != Eigen::Success || !(stats.last_error <= settings.tolerance))
         ++stats.unconverged;
       return;
@@ -138,7 +141,7 @@ void ImplicitEuler::resolve_with_fixed(const std::vector<char>& fixed, const Sta
   }
   // Symmetric elimination: b_free −= A_free,fixed Δv_fixed; then rows and columns of the fixed
   // unknowns become the identity with right-hand side Δv_fixed, so CG returns them unchanged.
-  constrained_rhs_ = rhs_ - A_ * prescribed_;
+  constrained_rhs_ = rhs_ - A_.selfadjointView<Eigen::Lower>() * prescribed_;
   for (Eigen::Index col = 0; col < A_.outerSize(); ++col) {
     for (Eigen::SparseMatrix<double>::InnerIterator it(A_, col); it; ++it) {
       if (fixed_dof_[static_cast<std::size_t>(it.row())] ||
@@ -178,10 +181,7 @@ ImplicitEuler::Coupling ImplicitEuler::make_coupling(int i, int j) const {
   c.j_free = rj >= 0;
   if (c.i_free) c.ii = block_offsets(ri, ri);
   if (c.j_free) c.jj = block_offsets(rj, rj);
-  if (c.i_free && c.j_free) {
-    c.ij = block_offsets(ri, rj);
-    c.ji = block_offsets(rj, ri);
-  }
+  if (c.i_free && c.j_free) c.lower = block_offsets(std::max(ri, rj), std::min(ri, rj));
   return c;
 }
 
@@ -193,14 +193,12 @@ void ImplicitEuler::add_block(const BlockOffsets& o, const Eigen::Matrix3d& m) {
 
 // A pair force depends on x_j − x_i and v_j − v_i only, so ∂F_i/∂x_i = −∂F_i/∂x_j. With
 // block = h ∂F_i/∂v_j + h² ∂F_i/∂x_j, A = M − h ∂F/∂v − h² ∂F/∂x gets A_ii += block, A_jj += block,
-// A_ij −= block, A_ji −= block.
+// A_ij −= block, A_ji −= block; the block is symmetric (every pair force's is), so A_ij = A_ji and
+// only the lower one is stored.
 void ImplicitEuler::add_coupling(const Coupling& c, const Eigen::Matrix3d& block) {
   if (c.i_free) add_block(c.ii, block);
   if (c.j_free) add_block(c.jj, block);
-  if (c.i_free && c.j_free) {
-    add_block(c.ij, -block);
-    add_block(c.ji, -block);
-  }
+  if (c.i_free && c.j_free) add_block(c.lower, -block);
 }
 
 namespace {

@@ -48,12 +48,12 @@ class ImplicitEuler {
   BlockOffsets block_offsets(int bi, int bj) const;
   void add_block(const BlockOffsets& o, const Eigen::Matrix3d& m);
 
-  // One coupling between two particles: the four blocks (ii, ij, ji, jj) it touches in A, or −1
-  // offsets for a pinned end.
+  // One coupling between two particles: the blocks (ii, jj, and the lower of ij, ji) it touches in
+  // A, or −1 offsets for a pinned end.
   struct Coupling {
-    int i, j;             // particle indices
-    bool i_free, j_free;  // which ends are unknowns
-    BlockOffsets ii, ij, ji, jj;
+    int i, j;                    // particle indices
+    bool i_free, j_free;         // which ends are unknowns
+    BlockOffsets ii, jj, lower;  // lower: the stored one of ij, ji (block row > block column)
   };
   Coupling make_coupling(int i, int j) const;
   void add_coupling(const Coupling& c, const Eigen::Matrix3d& block);
@@ -65,7 +65,8 @@ class ImplicitEuler {
   std::vector<BlockOffsets> diagonal_;  // per free particle
   std::vector<Coupling> spring_couplings_;
   std::vector<Coupling> gravitation_couplings_;
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg_;
+  // A_ holds its lower triangle (A is symmetric): every solver reads that half.
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower> cg_;
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower,
                            Eigen::IncompleteCholesky<double, Eigen::Lower>>
       cg_ic_;

@@ -1,20 +1,27 @@
 #pragma once
 // One step of each integrator: read `in`, write positions and velocities of `out`.
 // Formulas: engine/README.md §3 and the course's "Méthodes d'intégration numérique". No function
-// here allocates: every temporary lives in Buffers, sized once per world.
+// here allocates: every temporary lives in Buffers, sized by Buffers::prepare before the first
+// step of a scheme.
 
 #include <Eigen/Core>
 #include <cstdint>
 
 #include "dynamics.hpp"
+#include "ressort/integrator.hpp"
 #include "ressort/state.hpp"
 
 namespace ressort {
 
 /// Work arrays of the explicit integrators (3×N each) and the history of the multistep ones.
+/// Only the arrays of the scheme in use are allocated (prepare): semi-implicit Euler holds one,
+/// rk4 six (engine/README.md §16, "Memory").
 struct Buffers {
-  explicit Buffers(int n)
-      : a(3, n), b(3, n), c(3, n), d(3, n), xs(3, n), vs(3, n), history(3, n), next_a(3, n) {}
+  explicit Buffers(int n) : particles(n) {}
+  /// Sizes the arrays `integrator` uses to 3×N and releases the others; a no-op when they are
+  /// already so (called before every step: no allocation in steady state).
+  void prepare(Integrator integrator);
+  int particles;
   Eigen::Matrix3Xd a, b, c, d;  // stage accelerations / derivatives
   Eigen::Matrix3Xd xs, vs;      // stage positions and velocities
   // Störmer–Verlet keeps x(t − h), leapfrog v(t − h/2); both reuse a(t) computed at the end of

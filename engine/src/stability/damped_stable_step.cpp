@@ -34,38 +34,9 @@ constexpr double kBlownUp = 60.0;  // ln of a growth that settles it at once (e^
 class StepMapSearch {
  public:
   StepMapSearch(const Model& model, const Eigen::Matrix3Xd& x, Integrator integrator, double omega)
-      : net_(model, x), integrator_(integrator), omega_(omega) {
-    const int n = model.size();
-    start_.x.resize(3, n);
-    start_.v.resize(3, n);
-    start_.a.resize(3, n);
-    std::uint64_t seed = 0x9E3779B97F4A7C15ull;
-    const auto next = [&seed] {
-      seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-      return static_cast<double>(seed >> 11) / 9007199254740992.0 - 0.5;
-    };
-    for (int i = 0; i < n; ++i) {
-      for (int r = 0; r < 3; ++r) {
-        const bool free = net_.inverse_mass()[i] > 0.0;
-        start_.x(r, i) = free ? next() / omega_ : 0.0;
-        start_.v(r, i) = free ? next() : 0.0;
-        // Only leapfrog and Störmer–Verlet carry an acceleration from step to step.
-        start_.a(r, i) = free && carries_acceleration() ? next() * omega_ : 0.0;
-      }
-    }
-    // Without pins a translation is a neutral mode that a random start would drift along; the
-    // springs' forces are internal (drag only slows it), so a start of zero mean stays so.
-    bool pinned = false;
-    for (int i = 0; i < n; ++i) pinned = pinned || model.is_pinned(i);
-    if (!pinned && n > 0) {
-      const double total = model.mass.sum();
-      for (Eigen::Matrix3Xd* m : {&start_.x, &start_.v, &start_.a}) {
-        const Eigen::Vector3d mean = (*m * model.mass) / total;
-        m->colwise() -= mean;
-      }
-    }
+      : model_(model), net_(model, x), integrator_(integrator), omega_(omega) {
     mass_ = model.mass;
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < model.size(); ++i)
       if (net_.inverse_mass()[i] == 0.0) mass_[i] = 0.0;
   }
 
@@ -76,7 +47,8 @@ class StepMapSearch {
 
   // True if no mode of Φ(h) grows faster than kRate per step.
   bool stable(double h) {
-    LinearState s = start_;
+    LinearState& s = state_;
+    start(s);
     double log_norm = 0.0, first = 0.0, second = 0.0;
     const int quarter = kSteps / 4;
     for (int k = 0; k < kSteps; ++k) {
@@ -118,10 +90,47 @@ class StepMapSearch {
     return std::sqrt(e);
   }
 
+  // The power iteration's start, the same for every h (regenerated rather than stored: one
+  // state less at 256²): a fixed pseudo-random state of the free particles.
+  void start(LinearState& s) const {
+    const int n = model_.size();
+    s.x.resize(3, n);
+    s.v.resize(3, n);
+    s.a.resize(3, carries_acceleration() ? n : 0);
+    std::uint64_t seed = 0x9E3779B97F4A7C15ull;
+    const auto next = [&seed] {
+      seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+      return static_cast<double>(seed >> 11) / 9007199254740992.0 - 0.5;
+    };
+    for (int i = 0; i < n; ++i) {
+      for (int r = 0; r < 3; ++r) {
+        const bool free = net_.inverse_mass()[i] > 0.0;
+        s.x(r, i) = free ? next() / omega_ : 0.0;
+        s.v(r, i) = free ? next() : 0.0;
+        // Only leapfrog and Störmer–Verlet carry an acceleration from step to step.
+        const double a = free && carries_acceleration() ? next() * omega_ : 0.0;
+        if (carries_acceleration()) s.a(r, i) = a;
+      }
+    }
+    // Without pins a translation is a neutral mode that a random start would drift along; the
+    // springs' forces are internal (drag only slows it), so a start of zero mean stays so.
+    bool pinned = false;
+    for (int i = 0; i < n; ++i) pinned = pinned || model_.is_pinned(i);
+    if (!pinned && n > 0) {
+      const double total = model_.mass.sum();
+      for (Eigen::Matrix3Xd* m : {&s.x, &s.v, &s.a}) {
+        if (m->cols() == 0) continue;
+        const Eigen::Vector3d mean = (*m * model_.mass) / total;
+        m->colwise() -= mean;
+      }
+    }
+  }
+
+  const Model& model_;
   LinearNetwork net_;
   Integrator integrator_;
   double omega_;
-  LinearState start_;
+  LinearState state_;
   LinearWork work_;
   Eigen::VectorXd mass_;
   Eigen::Matrix3Xd accel_;

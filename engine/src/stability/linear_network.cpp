@@ -19,19 +19,22 @@ LinearNetwork::LinearNetwork(const Model& model, const Eigen::Matrix3Xd& x)
   links_.reserve(model.springs.size());
   for (const Spring& s : model.springs) {
     const forces::SpringFrame f = forces::spring_frame(x.col(s.i), x.col(s.j), s.rest_length);
-    Link l{s.i, s.j, f.u, s.stiffness, 0.0, s.damping};
+    Eigen::Vector3d u = f.u;
+    double transverse = 0.0;
     if (s.rest_length == 0.0) {
       // F = k d is smooth through ℓ = 0: the Jacobian is k I whatever the direction.
-      l.u = Eigen::Vector3d::UnitX();
-      l.transverse = s.stiffness;
-    } else if (f.degenerate) {
-      l.axial = 0.0;  // no direction: no force, no Jacobian (§2.1)
-      l.damping = 0.0;
-    } else {
-      l.transverse = s.stiffness * std::max(0.0, 1.0 - s.rest_length / f.length);
+      u = Eigen::Vector3d::UnitX();
+      transverse = s.stiffness;
+    } else if (!f.degenerate) {
+      transverse = s.stiffness * std::max(0.0, 1.0 - s.rest_length / f.length);
+      damped_ = damped_ || s.damping > 0.0;
     }
-    damped_ = damped_ || l.damping > 0.0;
-    links_.push_back(l);
+    // A degenerate spring (no direction) has no force and no Jacobian (§2.1): u = 0 and
+    // transverse = 0 make both of its blocks zero.
+    links_.push_back(
+        {{static_cast<float>(u.x()), static_cast<float>(u.y()), static_cast<float>(u.z())},
+         static_cast<float>(transverse)});
+    if (s.rest_length == 0.0) damped_ = damped_ || s.damping > 0.0;
   }
   damped_ = damped_ || model.viscous_drag > 0.0;
   if (model.gravitation) tidal_.resize(3, model.size());
@@ -40,13 +43,19 @@ LinearNetwork::LinearNetwork(const Model& model, const Eigen::Matrix3Xd& x)
 void LinearNetwork::acceleration(const Eigen::Matrix3Xd& y, const Eigen::Matrix3Xd& w,
                                  Eigen::Matrix3Xd& out) const {
   out.setZero(3, y.cols());
-  for (const Link& l : links_) {
-    const Eigen::Vector3d dy = y.col(l.j) - y.col(l.i);
-    const double along = l.u.dot(dy);
-    const Eigen::Vector3d fi = (l.axial - l.transverse) * along * l.u + l.transverse * dy +
-                               l.damping * l.u.dot(w.col(l.j) - w.col(l.i)) * l.u;
-    out.col(l.i) += fi;
-    out.col(l.j) -= fi;
+  const std::size_t n = links_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    const Spring& s = model_.springs[k];
+    const Link& l = links_[k];
+    const Eigen::Vector3d u(l.u[0], l.u[1], l.u[2]);
+    const double transverse = l.transverse;
+    const Eigen::Vector3d dy = y.col(s.j) - y.col(s.i);
+    const double along = u.dot(dy);
+    // A degenerate spring has u = 0: its axial and damping terms vanish with u.
+    const Eigen::Vector3d fi = (s.stiffness - transverse) * along * u + transverse * dy +
+                               s.damping * u.dot(w.col(s.j) - w.col(s.i)) * u;
+    out.col(s.i) += fi;
+    out.col(s.j) -= fi;
   }
   if (model_.viscous_drag > 0.0) out -= model_.viscous_drag * w;
   if (model_.gravitation) {

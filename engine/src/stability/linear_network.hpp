@@ -6,14 +6,13 @@
 
 #include <Eigen/Core>
 #include <vector>
-
 #include "ressort/model.hpp"
 
 namespace ressort::stability {
 
 class LinearNetwork {
  public:
-  /// `model` linearized at positions `x` (3×N, m); `model` must outlive this object.
+  /// `model` linearized at positions `x` (3×N, m); both must outlive this object.
   LinearNetwork(const Model& model, const Eigen::Matrix3Xd& x);
 
   /// a = M⁻¹ [(∂F/∂x) y + (∂F/∂v) w], m/s², into out (3×N, overwritten); zero on pinned
@@ -27,16 +26,16 @@ class LinearNetwork {
   bool damped() const { return damped_; }
 
  private:
-  // One spring's blocks: ∂F_i/∂x_j = axial u uᵀ + transverse (I − u uᵀ), ∂F_i/∂v_j = c u uᵀ.
+  // One spring's blocks (the spring's k and c are read from the model): ∂F_i/∂x_j = k u uᵀ +
+  // transverse (I − u uᵀ). In single precision, 16 bytes a spring instead of 56 with indices and
+  // coefficients in double (15 MB at 256²): the predictor resolves the step to 0.5%, and a
+  // relative change of 1e-7 in the blocks moves the spectrum by as little.
   struct Link {
-    int i, j;
-    Eigen::Vector3d u;  // unit direction at x
-    double axial;       // N/m
-    double transverse;  // N/m, k (1 − L0/ℓ)₊
-    double damping;     // N·s/m
+    float u[3];        // unit direction at x
+    float transverse;  // N/m, k (1 − L0/ℓ)₊
   };
   const Model& model_;
-  Eigen::Matrix3Xd x_;
+  const Eigen::Matrix3Xd& x_;
   Eigen::VectorXd inverse_mass_;
   std::vector<Link> links_;
   bool damped_ = false;

@@ -191,13 +191,15 @@ void read_collision(const JsonNode& node, CollisionSettings& c) {
   }
 }
 
-/// A body definition from a mesh network (its particles, pins and springs).
-BodyDef mesh_body(const Model& model, const State& initial) {
+/// A body definition from a mesh network (its particles, pins and springs). The springs are
+/// moved, not copied: the scene holds them once, in the body (SceneBody::mesh).
+BodyDef mesh_body(Model& model, State initial) {
   BodyDef def;
-  def.positions = initial.x;
-  def.velocities = initial.v;
+  def.positions = std::move(initial.x);
+  def.velocities = std::move(initial.v);
   def.masses = model.mass;
-  def.springs = model.springs;
+  def.springs = std::move(model.springs);
+  model.springs.clear();
   for (int i = 0; i < model.size(); ++i)
     if (model.is_pinned(i)) def.pins.push_back(i);
   return def;
@@ -215,7 +217,7 @@ BodyRead read_body(const JsonNode& node, BodyForm form, const std::filesystem::p
   std::vector<std::size_t> defaulted_rest;
   if (const auto mesh = node.optional_member("mesh")) {
     MeshBody m = read_mesh(node, *mesh, file, form == BodyForm::scene ? "a scene" : "a body");
-    def = mesh_body(m.network->model, m.initial);
+    def = mesh_body(m.network->model, std::move(m.initial));
     body.mesh = std::move(m.network);
   } else {
     read_particles(node, def);
@@ -234,7 +236,7 @@ BodyRead read_body(const JsonNode& node, BodyForm form, const std::filesystem::p
   }
   // The surface (a mesh's triangles and embedding) for drawing and contact.
   if (body.mesh) {
-    const BodyDef surface = meshes::body_def(*body.mesh);
+    const BodyDef surface = meshes::body_def(*body.mesh);  // no springs left to copy
     def.triangles = surface.triangles;
     def.embedding = surface.embedding;
   }

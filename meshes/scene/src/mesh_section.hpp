@@ -15,8 +15,9 @@ namespace ressort::scene::detail {
 /// The network a "mesh" section becomes and the body's initial state (the mesh's rest shape,
 /// and "velocity" on every particle).
 struct MeshBody {
-  std::shared_ptr<const meshes::Network> network;  ///< never null
-  State initial;                                   ///< x m, v m/s, 3×N
+  /// Never null; not yet shared, so read_body can move its springs into the body definition.
+  std::shared_ptr<meshes::Network> network;
+  State initial;  ///< x m, v m/s, 3×N
 };
 
 /// Builds a body's particles, masses, pins and springs from its "mesh" section `mesh`: the file

@@ -23,6 +23,13 @@ World make_world(const Scene& scene, const WorldSettings& settings) {
   return world;
 }
 
+World make_world(std::shared_ptr<const Scene> scene, const WorldSettings& settings) {
+  if (needs_body_world(*scene)) return make_world(*scene, settings);
+  // The aliasing constructor: a pointer to the scene's model that owns the scene.
+  const std::shared_ptr<const Model> model(scene, &scene->model);
+  return World(model, scene->initial, settings);
+}
+
 World make_world(const Scene& scene, const WorldSettings& settings, const State& start) {
   assert(start.x.cols() == scene.model.size() && start.v.cols() == scene.model.size());
   if (!needs_body_world(scene)) return World(scene.model, start, settings);

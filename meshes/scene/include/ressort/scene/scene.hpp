@@ -25,8 +25,11 @@ namespace ressort::scene {
 struct SceneBody {
   std::string name;  ///< its "name", or the scene's name for a scene of one body
   BodyDef def;       ///< particles, springs, pins, loads, surface and collision, local indices
-  std::shared_ptr<const meshes::Network> mesh;  ///< its "mesh" section's network, or null
-  int first_particle = 0;                       ///< index of its particle 0 in model / initial
+  /// Its "mesh" section's network, or null: surface, embedding, spring kinds and import
+  /// report. Its model's springs are moved into `def` (the network is held once): they are
+  /// def.springs, in the order of the network's kinds.
+  std::shared_ptr<const meshes::Network> mesh;
+  int first_particle = 0;  ///< index of its particle 0 in model / initial
 };
 
 /// Everything needed to build a World and run it for a fixed time.
@@ -39,7 +42,8 @@ struct Scene {
   double frame_rate = 0.0;       ///< output frames per simulated second, 1/s (> 0)
   std::filesystem::path source;  ///< the file the scene was loaded from, as given
   /// The network of the scene's "mesh" section (surface, embedding, spring kinds, import
-  /// report), or null for a scene that lists its particles.
+  /// report), or null for a scene that lists its particles; its springs are the body's
+  /// (SceneBody::mesh).
   std::shared_ptr<const meshes::Network> mesh;
   /// The scene's bodies, at least one: the one body of a scene without a "bodies" list.
   /// `model` and `initial` are all of them concatenated (without the contacts between them:

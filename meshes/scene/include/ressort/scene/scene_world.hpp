@@ -4,6 +4,8 @@
 /// "Bodies"). Every command steps a scene through these, so a scene of several bodies, or of one
 /// that collides with itself, runs with its contacts everywhere.
 
+#include <memory>
+
 #include "ressort/scene/scene.hpp"
 #include "ressort/world.hpp"
 
@@ -22,6 +24,11 @@ bool needs_body_world(const Scene& scene);
 /// are those of the network alone; any other gets the scene's gravity and colliders and one
 /// World body per scene body, added in order.
 World make_world(const Scene& scene, const WorldSettings& settings);
+
+/// make_world() for a program that keeps the scene beside its world: a scene of one body
+/// without collisions gets a world that shares the scene's model instead of copying it (and
+/// keeps `scene` alive), so the network is held once until a runtime change needs a copy.
+World make_world(std::shared_ptr<const Scene> scene, const WorldSettings& settings);
 
 /// make_world() started from `start` (x, v 3×N in the scene's numbering) instead of the scene's
 /// initial state, as if the file had said so: a scene of one body without collisions gets
