@@ -5,6 +5,7 @@ find_package(fmt REQUIRED)
 add_executable(ressort
   ressort/main.cpp
   ressort/run_command.cpp
+  ressort/checkpoint_file.cpp
   ressort/partial_file.cpp
   ressort/frame_writer.cpp
   ressort/integrator_list.cpp

@@ -13,6 +13,7 @@
 
 #include "body.hpp"
 #include "contacts/contact_solver.hpp"
+#include "ressort/checkpoint.hpp"
 #include "ressort/definition.hpp"
 #include "ressort/stability.hpp"
 
@@ -1087,6 +1088,116 @@ std::int64_t World::force_evaluations() const {
   for (const auto& s : impl_->bodies)
     if (s.body) n += s.body->step_evaluations;
   return n;
+}
+
+// --- checkpoints (ressort/checkpoint.hpp) -------------------------------------------------------
+
+Checkpoint World::checkpoint() const {
+  const Impl& w = *impl_;
+  Checkpoint c;
+  c.integrator = w.settings.integrator;
+  c.dt = w.settings.dt;
+  c.time = w.t;
+  c.step = w.step;
+  c.time_base = w.t_base;
+  c.step_base = w.step_base;
+  c.accumulator = w.accumulator;
+  c.solver_stats = w.solver_stats;
+  if (w.wind) throw std::logic_error("a checkpoint does not hold the wind: take it without");
+  for (const Impl::BodySlot& slot : w.bodies) {
+    if (!slot.body) continue;
+    const Body& b = *slot.body;
+    // What a checkpoint does not hold must not be there (ressort/checkpoint.hpp).
+    if (b.collides())
+      throw std::logic_error("a checkpoint does not hold contact between bodies (its pair cache)");
+    if (b.loads.persistent.cols() > 0 || b.loads.one_shot.cols() > 0 || b.loads.grab ||
+        !b.driven.empty())
+      throw std::logic_error(
+          "a checkpoint does not hold inputs (forces, driven pins, a grab): take it without");
+    BodyCheckpoint& out = c.bodies.emplace_back();
+    out.state = b.state;
+    if (b.has_previous) out.previous = b.next;
+    const bool multistep = w.settings.integrator == Integrator::stormer_verlet ||
+                           w.settings.integrator == Integrator::leapfrog;
+    if (multistep && b.buffers.history_valid) {
+      out.history = b.buffers.history;
+      out.history_acceleration = b.buffers.next_a;
+    }
+    if (b.implicit) out.warm_start = b.implicit->warm_start();
+    out.guard_reference_energy = b.guard.reference_energy();
+    out.guard_energy_scale = b.guard.energy_scale();
+    out.rebase_guard = b.rebase_guard;
+    out.touched.assign(b.touched.begin(), b.touched.end());
+    out.contacts = b.contacts;
+    out.force_evaluations = b.step_evaluations;
+  }
+  return c;
+}
+
+void World::restore(const Checkpoint& c) {
+  Impl& w = *impl_;
+  std::vector<Body*> bodies;
+  w.each_body([&](Body& b) { bodies.push_back(&b); });
+  // Everything is checked before anything changes.
+  const auto refuse = [](const std::string& why) {
+    throw std::invalid_argument("this checkpoint is not of this world: " + why);
+  };
+  if (c.integrator != w.settings.integrator)
+    refuse("it was taken with " + std::string(integrator_name(c.integrator)) +
+           ", this world uses " + std::string(integrator_name(w.settings.integrator)));
+  if (c.dt != w.settings.dt) refuse("its step h is not this world's");
+  if (c.bodies.size() != bodies.size())
+    refuse(std::to_string(c.bodies.size()) + " bodies, this world has " +
+           std::to_string(bodies.size()));
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    const BodyCheckpoint& bc = c.bodies[k];
+    const Eigen::Index n = bodies[k]->model->size();
+    const auto sized = [n](const Eigen::Matrix3Xd& m) { return m.cols() == n; };
+    const bool multistep =
+        c.integrator == Integrator::stormer_verlet || c.integrator == Integrator::leapfrog;
+    if (!sized(bc.state.x) || !sized(bc.state.v) ||
+        (bc.previous && (!sized(bc.previous->x) || !sized(bc.previous->v))) ||
+        (bc.history.cols() > 0 &&
+         (!multistep || !sized(bc.history) || !sized(bc.history_acceleration))) ||
+        bc.touched.size() != static_cast<std::size_t>(n))
+      refuse("body " + std::to_string(k) + " has " + std::to_string(n) +
+             " particles, its arrays are not of that size");
+    Eigen::Index free = 0;
+    for (int i = 0; i < n; ++i) free += bodies[k]->model->is_pinned(i) ? 0 : 3;
+    if (bc.warm_start.size() != 0 && bc.warm_start.size() != free)
+      refuse("body " + std::to_string(k) + "'s implicit warm start is not 3 per free particle");
+  }
+  w.t = c.time;
+  w.step = c.step;
+  w.t_base = c.time_base;
+  w.step_base = c.step_base;
+  w.accumulator = c.accumulator;
+  w.solver_stats = c.solver_stats;
+  w.status = StepStatus{};
+  w.events.clear();
+  for (std::size_t k = 0; k < bodies.size(); ++k) {
+    Body& b = *bodies[k];
+    const BodyCheckpoint& bc = c.bodies[k];
+    b.state = bc.state;
+    b.next = bc.previous ? *bc.previous : bc.state;
+    b.has_previous = bc.previous.has_value();
+    b.reaction_valid = false;
+    b.restart();  // no reused first stage: recomputed, it is the same bits (§16)
+    if (bc.history.cols() > 0) {
+      b.buffers.history = bc.history;
+      b.buffers.next_a = bc.history_acceleration;
+      b.buffers.history_valid = true;
+    }
+    if (bc.warm_start.size() > 0) {
+      if (!b.implicit) b.implicit = std::make_unique<ImplicitEuler>(*b.dynamics);
+      b.implicit->set_warm_start(bc.warm_start);
+    }
+    b.guard.restore(bc.guard_reference_energy, bc.guard_energy_scale);
+    b.rebase_guard = bc.rebase_guard;
+    b.touched.assign(bc.touched.begin(), bc.touched.end());
+    b.contacts = bc.contacts;
+    b.step_evaluations = bc.force_evaluations;
+  }
 }
 
 }  // namespace ressort

@@ -18,6 +18,7 @@ endfunction()
 ressort_command_test(run_command_tests
   SOURCES run_command_test.cpp contact_scenes_test.cpp stability_command_test.cpp
           extreme_suite_test.cpp sweep_command_test.cpp bodies_command_test.cpp
+          resume_command_test.cpp
   DEFINITIONS RESSORT_TEST_SCENES_DIR="${PROJECT_SOURCE_DIR}/tests/meshes/scenes"
   HEAVY RunCommand.InfoListsEveryBodyAfterTheTotals RunCommand.EveryShippedSceneRuns
         RunCommand.ExtremeSuiteEndsStableOrDiagnosedWithEveryIntegrator

@@ -12,6 +12,15 @@ FrameWriter::FrameWriter(const std::filesystem::path& dir, const std::filesystem
   energy_.write("t,kinetic,potential,total\n");
 }
 
+FrameWriter::FrameWriter(const std::filesystem::path& dir, const std::filesystem::path& shown,
+                         std::int64_t frames, std::uint64_t trajectory_bytes,
+                         std::uint64_t energy_bytes)
+    : shown_(shown.empty() ? dir : shown),
+      trajectory_(dir / "trajectory.csv", shown_ / "trajectory.csv",
+                  PartialFile::Continue{trajectory_bytes}),
+      energy_(dir / "energy.csv", shown_ / "energy.csv", PartialFile::Continue{energy_bytes}),
+      frames_(frames) {}
+
 void FrameWriter::write(const State& state, const Energy& energy) {
   // One buffer per frame: a single write call per file instead of one per number.
   fmt::memory_buffer rows;

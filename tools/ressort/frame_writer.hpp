@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "partial_file.hpp"
@@ -24,9 +25,16 @@ class FrameWriter {
   /// the directory named in messages and paths() (the output directory, when `dir` is its
   /// staging directory); default `dir`.
   explicit FrameWriter(const std::filesystem::path& dir, const std::filesystem::path& shown = {});
+  /// Continues the files of a run stopped after `frames` frames, whose checkpoint recorded their
+  /// lengths (`ressort resume`): what was written after those bytes is cut.
+  FrameWriter(const std::filesystem::path& dir, const std::filesystem::path& shown,
+              std::int64_t frames, std::uint64_t trajectory_bytes, std::uint64_t energy_bytes);
 
   /// Appends one frame: every particle of `state` and its energy.
   void write(const State& state, const Energy& energy);
+  /// Puts what is written on disk (for a checkpoint) and returns the two files' lengths in
+  /// bytes: trajectory.csv, energy.csv.
+  std::pair<std::uint64_t, std::uint64_t> sync() { return {trajectory_.sync(), energy_.sync()}; }
   /// Renames both files to their final names.
   void commit();
 

@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   ressort::cli::RunOptions run_options;
   CLI::App* run = ressort::cli::add_run_command(app, run_options);
+  ressort::cli::ResumeOptions resume_options;
+  CLI::App* resume = ressort::cli::add_resume_command(app, resume_options);
   ressort::cli::InfoOptions info_options;
   CLI::App* info = ressort::cli::add_info_command(app, info_options);
   ressort::cli::StabilityOptions stability_options;
@@ -74,6 +76,7 @@ int main(int argc, char** argv) {
   };
   try {
     if (run->parsed()) return checked(ressort::cli::run_command(run_options));
+    if (resume->parsed()) return checked(ressort::cli::resume_command(resume_options));
     if (info->parsed()) return ressort::cli::info_command(info_options);
     if (stability->parsed()) return checked(ressort::cli::stability_command(stability_options));
     if (compare->parsed()) return checked(ressort::cli::compare_command(compare_options));

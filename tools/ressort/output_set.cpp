@@ -99,7 +99,7 @@ std::string replaceable_output_dir(const fs::path& dir) {
   return "";
 }
 
-OutputSet::OutputSet(fs::path dir, std::string command, std::string run_id)
+OutputSet::OutputSet(fs::path dir, std::string command, std::string run_id, const fs::path& adopt)
     : dir_(std::move(dir)),
       command_(std::move(command)),
       run_id_(run_id.empty() ? new_run_id() : std::move(run_id)) {
@@ -110,10 +110,31 @@ OutputSet::OutputSet(fs::path dir, std::string command, std::string run_id)
   target_ =
       fs::is_symlink(dir_, ec) && fs::is_directory(dir_, ec) ? fs::canonical(dir_) : normal(dir_);
   fs::create_directories(target_.parent_path());
-  remove_stale_staging(target_);
   staging_ =
       target_.parent_path() / fmt::format("{}{}-{}", staging_prefix(target_), ::getpid(), run_id_);
+  if (!adopt.empty()) {
+    // Under this process's name: alive, it is nobody's to remove.
+    if (::rename(adopt.c_str(), staging_.c_str()) != 0)
+      fail("cannot take over " + adopt.string(), errno);
+    remove_stale_staging(target_);
+    return;
+  }
+  remove_stale_staging(target_);
   fs::create_directory(staging_);
+}
+
+std::vector<fs::path> staging_directories(const fs::path& dir) {
+  std::error_code ec;
+  const fs::path target =
+      fs::is_symlink(dir, ec) && fs::is_directory(dir, ec) ? fs::canonical(dir, ec) : normal(dir);
+  const std::string prefix = staging_prefix(target);
+  std::vector<fs::path> found;
+  for (const fs::directory_entry& entry : fs::directory_iterator(target.parent_path(), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) == 0 && entry.is_directory(ec)) found.push_back(entry.path());
+  }
+  std::sort(found.begin(), found.end());
+  return found;
 }
 
 OutputSet::~OutputSet() {

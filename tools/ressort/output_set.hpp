@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace ressort::cli {
 
@@ -41,8 +42,11 @@ class OutputSet {
   /// that were killed, and creates this run's staging directory. Throws std::runtime_error
   /// (or std::filesystem::filesystem_error) when `dir` is not replaceable or the staging
   /// directory cannot be created. `run_id`: that of another set of the same run (default: a
-  /// new one).
-  OutputSet(std::filesystem::path dir, std::string command, std::string run_id = {});
+  /// new one). `adopt`: the staging directory of a killed run into `dir` to continue (`ressort
+  /// resume`, with that run's id): it is renamed to this process's staging name first, so the
+  /// removal of killed runs' directories spares it.
+  OutputSet(std::filesystem::path dir, std::string command, std::string run_id = {},
+            const std::filesystem::path& adopt = {});
   ~OutputSet();
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
@@ -76,6 +80,9 @@ class OutputSet {
   std::string run_id_;
   bool committed_ = false;
 };
+
+/// The staging directories of runs into `dir` that exist now (killed or running), in name order.
+std::vector<std::filesystem::path> staging_directories(const std::filesystem::path& dir);
 
 /// True when `path` is `dir` or inside it, compared as absolute, normalized paths.
 bool path_within(const std::filesystem::path& path, const std::filesystem::path& dir);

@@ -26,12 +26,33 @@ PartialFile::PartialFile(std::filesystem::path path, std::filesystem::path shown
   buffer_.reserve(buffer_size);
 }
 
+PartialFile::PartialFile(std::filesystem::path path, std::filesystem::path shown, Continue from)
+    : path_(std::move(path)),
+      partial_(path_.string() + ".partial"),
+      shown_(shown.empty() ? path_ : std::move(shown)) {
+  fd_ = ::open(partial_.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd_ < 0) fail("cannot reopen", errno);
+  const off_t end = ::lseek(fd_, 0, SEEK_END);
+  if (end < 0) fail("cannot reopen", errno);
+  if (static_cast<std::uint64_t>(end) < from.bytes) {
+    ::close(std::exchange(fd_, -1));
+    throw std::runtime_error(shown_.string() + ".partial holds " + std::to_string(end) +
+                             " bytes, fewer than the checkpoint's " + std::to_string(from.bytes));
+  }
+  const auto keep = static_cast<off_t>(from.bytes);
+  if (::ftruncate(fd_, keep) != 0 || ::lseek(fd_, keep, SEEK_SET) != keep)
+    fail("cannot reopen", errno);
+  written_ = from.bytes;
+  buffer_.reserve(buffer_size);
+}
+
 PartialFile::PartialFile(PartialFile&& other) noexcept
     : path_(std::move(other.path_)),
       partial_(std::move(other.partial_)),
       shown_(std::move(other.shown_)),
       fd_(std::exchange(other.fd_, -1)),
-      buffer_(std::move(other.buffer_)) {}
+      buffer_(std::move(other.buffer_)),
+      written_(other.written_) {}
 
 PartialFile::~PartialFile() {
   // Not committed (an exception is on its way): the half-written file goes.
@@ -66,8 +87,15 @@ void PartialFile::flush() {
     if (n < 0) fail("cannot write", errno);
     data += n;
     left -= static_cast<std::size_t>(n);
+    written_ += static_cast<std::uint64_t>(n);
   }
   buffer_.clear();
+}
+
+std::uint64_t PartialFile::sync() {
+  flush();
+  if (::fsync(fd_) != 0) fail("cannot write", errno);
+  return written_;
 }
 
 void PartialFile::commit() {

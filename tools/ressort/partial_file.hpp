@@ -3,6 +3,7 @@
 /// An output file that only appears under its final name once it is complete, and whose write
 /// errors are reported at once with their cause.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -25,6 +26,13 @@ class PartialFile {
   /// cannot be opened. `shown` is the name used in messages (default: `path`), so that a file
   /// written in a staging directory is named as the user will find it.
   explicit PartialFile(std::filesystem::path path, std::filesystem::path shown = {});
+  /// Continues an existing "<path>.partial" (`ressort resume`) from its first `bytes` bytes,
+  /// cutting what a killed run wrote after them. Throws std::runtime_error if it is missing or
+  /// shorter.
+  struct Continue {
+    std::uint64_t bytes = 0;  ///< the length to keep
+  };
+  PartialFile(std::filesystem::path path, std::filesystem::path shown, Continue from);
   ~PartialFile();
   PartialFile(const PartialFile&) = delete;
   PartialFile& operator=(const PartialFile&) = delete;
@@ -36,6 +44,9 @@ class PartialFile {
   /// Writes what is buffered, closes the file and renames it to its final path. Throws
   /// std::runtime_error naming the file and the cause if a write, the close or the rename fails.
   void commit();
+  /// Writes what is buffered and waits until it is on disk (fsync, for a checkpoint that will
+  /// record its length). Returns the file's length in bytes. Throws as write().
+  std::uint64_t sync();
   /// The final path.
   const std::filesystem::path& path() const { return path_; }
 
@@ -48,6 +59,7 @@ class PartialFile {
   std::filesystem::path shown_;
   int fd_ = -1;
   std::string buffer_;
+  std::uint64_t written_ = 0;  // bytes handed to write(2)
 };
 
 }  // namespace ressort::cli

@@ -1,19 +1,23 @@
 #include "run_command.hpp"
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <CLI/CLI.hpp>
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <limits>
 #include <optional>
 #include <vector>
 
+#include "checkpoint_file.hpp"
 #include "frame_writer.hpp"
 #include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "output_set.hpp"
+#include "ressort/checkpoint.hpp"
 #include "ressort/integrator.hpp"
 #include "ressort/meshes/frame_export.hpp"
 #include "ressort/scene/scene_loader.hpp"
@@ -139,17 +143,35 @@ std::int64_t planned_steps(const scene::Scene& scene, const World& world) {
   return std::llround(scene.duration / world.settings().dt);
 }
 
+/// --checkpoint-every: where the checkpoints go and what each records besides the progress.
+struct Checkpointing {
+  RunCheckpoint base;          ///< the scene, its hash, the options and the run id
+  std::filesystem::path file;  ///< in the output set's staging directory
+  /// For tests only: the process stops itself (SIGSTOP) once this step is taken, so that a
+  /// test can kill it with SIGKILL at a known step (environment RESSORT_TEST_STOP_AT_STEP).
+  std::int64_t stop_at_step = -1;
+};
+
 /// Steps `world` for planned_steps() steps and writes frame k at the first step whose time is
 /// ≥ k / frame_rate − 1e-9·dt (the tolerance keeps rounding in k / frame_rate from pushing a
 /// frame one step late). Frame 0 is the initial state. When dt > 1 / frame_rate several frame
 /// times fall in one step and that step is written once; the frame column counts the frames
 /// written. Stops at the first refused step, and after the frame during which a SIGINT or
 /// SIGTERM arrived (the files then end at that frame, complete). Writes into `out` (a staging
-/// directory), naming the files in `shown`.
+/// directory), naming the files in `shown`. With `checkpointing`, writes a checkpoint after the
+/// first step at or past each multiple of checkpoint_every (not after the last step); `from`:
+/// the progress of the checkpoint a resumed run continues (its world already restored).
 RunResult simulate(const scene::Scene& scene, World& world, const std::filesystem::path& out,
                    const std::filesystem::path& shown,
-                   const std::optional<double>& equilibrium_tolerance, MeshFrames* mesh_frames) {
-  FrameWriter writer(out, shown);
+                   const std::optional<double>& equilibrium_tolerance, MeshFrames* mesh_frames,
+                   const Checkpointing* checkpointing, const RunProgress* from) {
+  std::optional<FrameWriter> frame_writer;
+  if (from != nullptr) {
+    frame_writer.emplace(out, shown, from->frames, from->trajectory_bytes, from->energy_bytes);
+  } else {
+    frame_writer.emplace(out, shown);
+  }
+  FrameWriter& writer = *frame_writer;
   // Every CSV frame is also a mesh frame (the same times).
   // Frames in the scene's numbering: every body's particles one after the other.
   const auto write = [&] {
@@ -158,13 +180,32 @@ RunResult simulate(const scene::Scene& scene, World& world, const std::filesyste
     if (mesh_frames != nullptr) mesh_frames->write(state);
   };
   RunResult result;
-  result.initial_energy = scene::scene_energy(scene, world).total();
-
   // The largest k whose frame time k / frame_rate has been reached at time t.
   const double tolerance = 1e-9 * world.settings().dt;
   const auto frame_index = [&](double t) { return std::floor((t + tolerance) * scene.frame_rate); };
-  double last_frame = frame_index(world.time());
-  write();
+  double last_frame = 0.0;
+  std::int64_t checkpoints = 0;
+  if (from != nullptr) {  // frame 0 and the others up to the checkpoint are in the files
+    result.initial_energy = from->initial_energy;
+    result.steps = from->steps;
+    result.wall_seconds = from->wall_seconds;
+    last_frame = from->last_frame;
+    checkpoints = from->checkpoints;
+  } else {
+    result.initial_energy = scene::scene_energy(scene, world).total();
+    last_frame = frame_index(world.time());
+    write();
+  }
+  // A checkpoint: the outputs so far on disk first, then the state that continues them.
+  const auto save = [&] {
+    const auto [trajectory_bytes, energy_bytes] = writer.sync();
+    RunCheckpoint c = checkpointing->base;
+    c.progress =
+        RunProgress{result.steps,        last_frame,  writer.frames(),  result.initial_energy,
+                    result.wall_seconds, checkpoints, trajectory_bytes, energy_bytes};
+    c.world = world.checkpoint();
+    write_checkpoint(checkpointing->file, c);
+  };
   // The signal handlers only set a flag (interrupt.hpp); it is read here, between frames.
   const auto stop_requested = [&] {
     result.interrupted = interrupt_signal();
@@ -181,7 +222,7 @@ RunResult simulate(const scene::Scene& scene, World& world, const std::filesyste
   // The clock runs only around the stepping, between frames, not around the CSV formatting.
   auto start = std::chrono::steady_clock::now();
   const bool stopped_at_start = stop_requested();  // a signal during loading: frame 0 only
-  for (std::int64_t n = 0; n < steps && !stopped_at_start; ++n) {
+  for (std::int64_t n = result.steps; n < steps && !stopped_at_start; ++n) {
     if (!world.step().ok()) break;
     ++result.steps;
     const double frame = frame_index(world.time());
@@ -196,11 +237,28 @@ RunResult simulate(const scene::Scene& scene, World& world, const std::filesyste
       if (!rested && stop_requested()) break;
     }
     if (rested) break;  // the resting state is the last frame
+    if (checkpointing != nullptr && n + 1 < steps) {
+      const auto due = static_cast<std::int64_t>(
+          std::floor((world.time() + tolerance) / checkpointing->base.checkpoint_every));
+      if (due > checkpoints) {
+        checkpoints = due;
+        result.wall_seconds +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        save();
+        start = std::chrono::steady_clock::now();
+      }
+      if (world.step_count() == checkpointing->stop_at_step) ::raise(SIGSTOP);
+    }
   }
   result.wall_seconds +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // Also after a blow-up: the frames before it are good (the world keeps its last good state).
+  // The set is then complete: the checkpoint is no part of it.
+  if (checkpointing != nullptr) {
+    std::error_code ignored;
+    std::filesystem::remove(checkpointing->file, ignored);
+  }
   writer.commit();
   result.residual = scene::scene_residual(scene, world);
   result.bodies = body_summaries(scene, world);
@@ -321,6 +379,19 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& options) {
       ->type_name("FORMAT")
       ->check(CLI::IsMember({"obj", "ply", "glb", "gltf"}))
       ->needs(frames);
+  run->add_option("--checkpoint-every", options.checkpoint_every,
+                  "Write a checkpoint every T s of simulated time (continue a killed run with "
+                  "`ressort resume DIR`)")
+      ->type_name("T")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            char* end = nullptr;
+            const double t = std::strtod(value.c_str(), &end);
+            if (end == value.c_str() || *end != '\0' || !std::isfinite(t) || t <= 0.0)
+              return "must be a number of seconds > 0, got " + value;
+            return "";
+          },
+          "T > 0"));
   return run;
 }
 
@@ -336,69 +407,106 @@ std::vector<std::string> run_overrides(const RunOptions& options) {
   return overrides;
 }
 
-int run_command(const RunOptions& options) {
-  if (options.list_integrators) {
-    for (const Integrator integrator : all_integrators())
-      fmt::print("{}\n", integrator_name(integrator));
-    return exit_ok;
-  }
-  if (options.scene.empty()) {
-    return error(exit_bad_input, "run: a SCENE file is required (or use --list-integrators)");
-  }
+namespace {
 
-  // Everything is validated before the disk is touched: bad input leaves no directory behind.
+/// The scene of a run, loaded and checked with its options, its output directory and its
+/// world; or the exit code of the one error line already printed.
+struct Prepared {
   std::optional<scene::Scene> scene;
+  std::filesystem::path out;
+  std::optional<World> world;
+  int error = exit_ok;
+};
+
+Prepared prepare(const RunOptions& options) {
+  Prepared p;
+  // Everything is validated before the disk is touched: bad input leaves no directory behind.
   try {
-    scene = scene::load_scene(options.scene, run_overrides(options));
-    scene->settings.threads = engine_threads(options.threads);
+    p.scene = scene::load_scene(options.scene, run_overrides(options));
+    p.scene->settings.threads = engine_threads(options.threads);
     // No non-finite number reaches an output, whatever the guard settings (README.md, "The
     // command line"): with the scene's guard off, its bounds and energy-growth checks stay off
     // but a state whose positions, velocities or energy are no longer finite is still refused,
     // so the run stops there with exit 3.
-    if (!scene->settings.guard.enabled) {
-      GuardSettings& guard = scene->settings.guard;
+    if (!p.scene->settings.guard.enabled) {
+      GuardSettings& guard = p.scene->settings.guard;
       guard.enabled = true;
       guard.energy_factor = std::numeric_limits<double>::infinity();
       guard.max_coordinate = std::numeric_limits<double>::max();
     }
   } catch (const scene::SceneError& e) {
-    return error(exit_bad_input, e.what());
+    p.error = error(exit_bad_input, e.what());
+    return p;
   }
+  const scene::Scene& scene = *p.scene;
   std::string why;
   const std::optional<std::filesystem::path> out_dir =
-      output_directory(options.out, scene->source, why);
-  if (!out_dir) return error(exit_bad_input, why);
-  const std::filesystem::path& out = *out_dir;
+      output_directory(options.out, scene.source, why);
+  if (!out_dir) {
+    p.error = error(exit_bad_input, why);
+    return p;
+  }
+  p.out = *out_dir;
   const std::filesystem::path frames_dir(options.export_frames);
   if (!options.export_frames.empty()) {
-    if (!scene->mesh) {
-      return error(
-          exit_bad_input,
-          fmt::format("--export-frames: {} has no \"mesh\" section, so no surface to export",
-                      scene->source.filename().string()));
+    if (!scene.mesh) {
+      p.error =
+          error(exit_bad_input,
+                fmt::format("--export-frames: {} has no \"mesh\" section, so no surface to export",
+                            scene.source.filename().string()));
+      return p;
     }
     if (const std::string reason = replaceable_output_dir(frames_dir); !reason.empty()) {
-      return error(exit_bad_input,
-                   fmt::format("--export-frames {}: {}", frames_dir.string(), reason));
+      p.error =
+          error(exit_bad_input, fmt::format("--export-frames {}: {}", frames_dir.string(), reason));
+      return p;
     }
     // Replacing the frames' directory would take an output directory inside it along.
-    if (path_within(out, frames_dir) && !path_within(frames_dir, out)) {
-      return error(exit_bad_input,
-                   fmt::format("--export-frames {}: holds the output directory {}: put the frames "
-                               "inside it or beside it",
-                               frames_dir.string(), out.string()));
+    if (path_within(p.out, frames_dir) && !path_within(frames_dir, p.out)) {
+      p.error = error(exit_bad_input,
+                      fmt::format("--export-frames {}: holds the output directory {}: put the "
+                                  "frames inside it or beside it",
+                                  frames_dir.string(), p.out.string()));
+      return p;
     }
   }
-  std::optional<World> world;
+  // What a checkpoint does not hold (ressort/checkpoint.hpp, README.md "Checkpoints and resume").
+  if (options.checkpoint_every > 0.0) {
+    if (!options.export_frames.empty()) {
+      p.error = error(exit_bad_input,
+                      "--checkpoint-every: not with --export-frames (a resumed run cannot "
+                      "continue the mesh frames yet)");
+      return p;
+    }
+    for (const scene::SceneBody& b : scene.bodies) {
+      if (b.def.collision.with_bodies || b.def.collision.self) {
+        p.error = error(exit_bad_input,
+                        fmt::format("--checkpoint-every: {} has contact between bodies (a "
+                                    "\"collision\" section), which checkpoints do not hold yet",
+                                    scene.source.filename().string()));
+        return p;
+      }
+    }
+  }
   try {
-    world.emplace(scene::make_world(*scene, scene->settings));
+    p.world.emplace(scene::make_world(scene, scene.settings));
   } catch (const std::exception& e) {
     // The loader validates what the engine needs; this is a second line of defence.
-    return error(exit_bad_input,
-                 fmt::format("{}: {}", scene->source.filename().string(), e.what()));
+    p.error =
+        error(exit_bad_input, fmt::format("{}: {}", scene.source.filename().string(), e.what()));
   }
+  return p;
+}
 
-  warn_if_unstable(*scene, *world);
+/// Runs a prepared scene into its output set and reports. `resumed`: the checkpoint a resumed
+/// run continues from its staging directory `adopt`, its world already restored.
+int execute(const RunOptions& options, Prepared& p, std::optional<Checkpointing> checkpointing,
+            const RunCheckpoint* resumed, const std::filesystem::path& adopt) {
+  const scene::Scene& scene = *p.scene;
+  World& world = *p.world;
+  const std::filesystem::path& out = p.out;
+  const std::filesystem::path frames_dir(options.export_frames);
+  if (resumed == nullptr) warn_if_unstable(scene, world);
   const std::optional<double> tolerance =
       options.until_equilibrium ? std::optional<double>(options.tolerance) : std::nullopt;
   RunResult result;
@@ -406,11 +514,11 @@ int run_command(const RunOptions& options) {
   // (output_set.hpp): a kill leaves the previous complete set or this one, never a mix.
   std::optional<OutputSet> csv_set, frames_set;
   try {
-    csv_set.emplace(out, "run");
+    csv_set.emplace(out, "run", resumed != nullptr ? resumed->run_id : std::string(), adopt);
     std::optional<MeshFrames> mesh_frames;
-    if (scene->mesh && !options.export_frames.empty()) {
+    if (scene.mesh && !options.export_frames.empty()) {
       const meshes::ExportFormat format = *meshes::export_format_from_name(options.export_format);
-      const std::string stem = scene->source.stem().string();
+      const std::string stem = scene.source.stem().string();
       // Frames in the output directory or under it: part of its set; elsewhere, a set of
       // their own, put in place just before the CSV set.
       std::filesystem::path staged = csv_set->staged(frames_dir);
@@ -419,14 +527,20 @@ int run_command(const RunOptions& options) {
         staged = frames_set->staging();
       }
       std::filesystem::create_directories(staged);
-      SceneSurface surface(*scene);
+      SceneSurface surface(scene);
       meshes::FrameExporter exporter(staged, stem, format, surface.triangles);
       mesh_frames.emplace(
           MeshFrames{std::move(surface), std::move(exporter),
                      frames_dir / (stem + "_*" + std::string(meshes::export_extension(format)))});
     }
-    result = simulate(*scene, *world, csv_set->staging(), out, tolerance,
-                      mesh_frames ? &*mesh_frames : nullptr);
+    if (checkpointing) {
+      checkpointing->base.run_id = csv_set->run_id();
+      checkpointing->file = csv_set->staging() / checkpoint_name;
+    }
+    result =
+        simulate(scene, world, csv_set->staging(), out, tolerance,
+                 mesh_frames ? &*mesh_frames : nullptr, checkpointing ? &*checkpointing : nullptr,
+                 resumed != nullptr ? &resumed->progress : nullptr);
     const std::string status =
         result.interrupted != 0 ? "interrupted " + result.interruption : "complete";
     if (frames_set) frames_set->commit(status);
@@ -438,9 +552,9 @@ int run_command(const RunOptions& options) {
     return error(exit_io_error,
                  fmt::format("cannot write the outputs in {}: {}", out.string(), cause));
   }
-  print_summary(*scene, *world, result, tolerance);
-  if (!world->status().ok()) {
-    std::cerr << "ressort: " << world->status().message() << '\n';
+  print_summary(scene, world, result, tolerance);
+  if (!world.status().ok()) {
+    std::cerr << "ressort: " << world.status().message() << '\n';
     return exit_blow_up;
   }
   if (result.interrupted != 0) {
@@ -450,6 +564,139 @@ int run_command(const RunOptions& options) {
     return interrupted_exit_code(result.interrupted);
   }
   return exit_ok;
+}
+
+/// RESSORT_TEST_STOP_AT_STEP (tests only, see Checkpointing::stop_at_step), or −1.
+std::int64_t test_stop_step() {
+  const char* value = std::getenv("RESSORT_TEST_STOP_AT_STEP");
+  return value != nullptr ? std::strtoll(value, nullptr, 10) : -1;
+}
+
+/// The pid in a staging directory's name ".<name>.ressort-<pid>-<run id>", or 0.
+long staging_pid(const std::filesystem::path& staging) {
+  const std::string name = staging.filename().string();
+  const std::size_t at = name.rfind(".ressort-");
+  if (at == std::string::npos) return 0;
+  return std::strtol(name.c_str() + at + 9, nullptr, 10);
+}
+
+}  // namespace
+
+int run_command(const RunOptions& options) {
+  if (options.list_integrators) {
+    for (const Integrator integrator : all_integrators())
+      fmt::print("{}\n", integrator_name(integrator));
+    return exit_ok;
+  }
+  if (options.scene.empty()) {
+    return error(exit_bad_input, "run: a SCENE file is required (or use --list-integrators)");
+  }
+  Prepared p = prepare(options);
+  if (p.error != exit_ok) return p.error;
+  std::optional<Checkpointing> checkpointing;
+  if (options.checkpoint_every > 0.0) {
+    Checkpointing& c = checkpointing.emplace();
+    const std::filesystem::path scene_file = std::filesystem::absolute(options.scene);
+    try {
+      c.base.scene_hash = file_hash(scene_file);
+    } catch (const std::exception& e) {
+      return error(exit_bad_input, e.what());
+    }
+    c.base.scene = scene_file.string();
+    c.base.overrides = run_overrides(options);
+    c.base.threads = options.threads;
+    c.base.until_equilibrium = options.until_equilibrium;
+    c.base.tolerance = options.tolerance;
+    c.base.checkpoint_every = options.checkpoint_every;
+    c.stop_at_step = test_stop_step();
+  }
+  return execute(options, p, std::move(checkpointing), nullptr, {});
+}
+
+CLI::App* add_resume_command(CLI::App& app, ResumeOptions& options) {
+  CLI::App* resume =
+      app.add_subcommand("resume", "Continue a run stopped after a checkpoint to its end");
+  resume->add_option("DIR", options.dir, "The output directory of the run (its --out)")
+      ->required()
+      ->type_name("");
+  return resume;
+}
+
+int resume_command(const ResumeOptions& options) {
+  namespace fs = std::filesystem;
+  const fs::path dir(options.dir);
+  // The checkpoint is in the stopped run's staging directory beside DIR (output_set.hpp).
+  std::vector<fs::path> stopped;
+  for (const fs::path& staging : staging_directories(dir)) {
+    std::error_code ec;
+    if (fs::exists(staging / checkpoint_name, ec)) stopped.push_back(staging);
+  }
+  if (stopped.empty()) {
+    return error(exit_bad_input,
+                 fmt::format("resume {}: no checkpoint to resume (a run into it with "
+                             "--checkpoint-every that stopped before its end leaves one)",
+                             dir.string()));
+  }
+  if (stopped.size() > 1) {
+    return error(
+        exit_bad_input,
+        fmt::format("resume {}: {} stopped runs have checkpoints ({} and {}): remove all "
+                    "but the one to resume",
+                    dir.string(), stopped.size(), stopped[0].string(), stopped[1].string()));
+  }
+  const fs::path staging = stopped.front();
+  const fs::path file = staging / checkpoint_name;
+  const auto bad = [&](const std::string& what) {
+    return error(exit_bad_input, fmt::format("{}: {}", file.string(), what));
+  };
+  if (const long pid = staging_pid(staging); pid > 0 && ::kill(static_cast<pid_t>(pid), 0) == 0)
+    return bad(fmt::format("its run is still going (process {})", pid));
+  RunCheckpoint checkpoint;
+  try {
+    checkpoint = read_checkpoint(file);
+  } catch (const CheckpointError& e) {
+    return bad(e.what());
+  }
+  try {
+    if (file_hash(checkpoint.scene) != checkpoint.scene_hash)
+      return bad(fmt::format(
+          "its scene {} changed since the run started (its bytes differ): run it again from the "
+          "start",
+          checkpoint.scene));
+  } catch (const std::exception&) {
+    return bad(fmt::format("its scene {} cannot be read", checkpoint.scene));
+  }
+  // The lengths the checkpoint recorded must be there (they were synced before it was written).
+  for (const auto& [name, bytes] :
+       {std::pair{"trajectory.csv", checkpoint.progress.trajectory_bytes},
+        std::pair{"energy.csv", checkpoint.progress.energy_bytes}}) {
+    std::error_code ec;
+    const fs::path partial = staging / (std::string(name) + ".partial");
+    const std::uintmax_t size = fs::file_size(partial, ec);
+    if (ec || size < bytes)
+      return bad(fmt::format("{} is missing or shorter than the checkpoint records ({} bytes)",
+                             partial.string(), bytes));
+  }
+
+  RunOptions run;
+  run.scene = checkpoint.scene;
+  run.sets = checkpoint.overrides;
+  run.out = options.dir;
+  run.threads = checkpoint.threads;
+  run.until_equilibrium = checkpoint.until_equilibrium;
+  run.tolerance = checkpoint.tolerance;
+  run.checkpoint_every = checkpoint.checkpoint_every;
+  Prepared p = prepare(run);
+  if (p.error != exit_ok) return p.error;
+  try {
+    p.world->restore(checkpoint.world);
+  } catch (const std::invalid_argument& e) {
+    return bad(e.what());
+  }
+  Checkpointing c;
+  c.base = checkpoint;
+  c.stop_at_step = test_stop_step();
+  return execute(run, p, std::move(c), &checkpoint, staging);
 }
 
 }  // namespace ressort::cli

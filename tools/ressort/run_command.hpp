@@ -42,6 +42,13 @@ struct RunOptions {
   std::string export_frames;       ///< --export-frames: directory for the mesh surface per frame
   /// --export-format: obj, ply or glb (glTF binary)
   std::string export_format = "obj";
+  /// --checkpoint-every: simulated time between checkpoints, s (0: none)
+  double checkpoint_every = 0.0;
+};
+
+/// The options of `ressort resume DIR`.
+struct ResumeOptions {
+  std::string dir;  ///< the output directory of the stopped run
 };
 
 /// Adds the `run` subcommand to `app`, filling `options` when it is parsed.
@@ -49,6 +56,13 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& options);
 
 /// Runs the command and returns its ExitCode; messages go to stdout and stderr.
 int run_command(const RunOptions& options);
+
+/// Adds the `resume` subcommand to `app`, filling `options` when it is parsed.
+CLI::App* add_resume_command(CLI::App& app, ResumeOptions& options);
+
+/// Continues the run whose checkpoint is in DIR's staging directory to its end, with the
+/// outputs an uninterrupted run would have written; returns its ExitCode.
+int resume_command(const ResumeOptions& options);
 
 /// The overrides a run applies: every --set in order, then the named options (so a named
 /// option wins over a --set of the same key).

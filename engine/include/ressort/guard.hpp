@@ -65,6 +65,11 @@ class BlowUpGuard {
                      std::optional<double> elastic = std::nullopt) const;
   /// Makes `state` the new energy reference (after an input that did work on the network).
   void rebase(const Model& model, const State& state, double extra_load = 0.0);
+  /// Sets E_ref and E_scale (J) as a checkpoint recorded them (World::restore).
+  void restore(double reference_energy, double energy_scale) {
+    reference_energy_ = reference_energy;
+    energy_scale_ = energy_scale;
+  }
 
   const GuardSettings& settings() const { return settings_; }    ///< the settings
   double reference_energy() const { return reference_energy_; }  ///< E_ref, J

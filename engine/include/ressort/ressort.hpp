@@ -3,6 +3,7 @@
 /// Everything a game needs: include this one header and link ressort::engine.
 
 #include "ressort/body_def.hpp"
+#include "ressort/checkpoint.hpp"
 #include "ressort/collider.hpp"
 #include "ressort/definition.hpp"
 #include "ressort/energy.hpp"

@@ -28,6 +28,8 @@
 
 namespace ressort {
 
+struct Checkpoint;  // ressort/checkpoint.hpp
+
 /// Counters of the implicit solvers: implicit Euler's CG, or fast mass-spring's local/global
 /// iterations (engine/README.md §3.9, §3.11).
 struct SolverStats {
@@ -251,6 +253,16 @@ class World {
   /// §16), so they pay one more after each restart. Diagnostics (residual(), contact_forces()) are
   /// not counted.
   std::int64_t force_evaluations() const;
+
+  // --- Checkpoints (ressort/checkpoint.hpp; engine/README.md §12) ---------------------------
+
+  /// The world's dynamic state now. Throws std::logic_error if a body has inputs (forces, driven
+  /// pins, a grab, wind) or contact with bodies: a checkpoint does not hold them.
+  Checkpoint checkpoint() const;
+  /// Puts `checkpoint` back into this world, built from the same definitions: the next steps are
+  /// bit for bit those of the world it was taken from. Throws std::invalid_argument, changing
+  /// nothing, if its integrator, h, bodies or particle counts are not this world's.
+  void restore(const Checkpoint& checkpoint);
 
  private:
   struct Impl;

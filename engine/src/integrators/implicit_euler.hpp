@@ -30,6 +30,14 @@ class ImplicitEuler {
   /// Forgets the previous Δv, so CG starts from zero (after a runtime change or a restart: the
   /// next step then equals that of a new world from the same state).
   void reset_warm_start() { dv_.setZero(); }
+  /// The warm start: the last Δv over the free particles, m/s (3 per free particle).
+  const Eigen::VectorXd& warm_start() const { return dv_; }
+  /// Sets it (World::restore); false, changing nothing, if its size is not 3 per free particle.
+  bool set_warm_start(const Eigen::VectorXd& dv) {
+    if (dv.size() != dv_.size()) return false;
+    dv_ = dv;
+    return true;
+  }
 
   /// Solves the last step again with the velocities of the particles flagged in `fixed` held at
   /// their values in `out` (the contact-resolved ones), as Dirichlet conditions on the same
