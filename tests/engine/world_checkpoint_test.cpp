@@ -10,13 +10,13 @@
 namespace ressort {
 namespace {
 
-// A 6×6 cloth pinned at one corner, swirling down onto a floor just below it (friction):
+// A 6×6 cloth pinned at one corner 1 cm above a floor (friction), swirling down onto it:
 // Störmer–Verlet's and leapfrog's history restart at every contact step and run between them,
 // implicit Euler's warm start and constrained re-solve are in play.
 World cloth_on_floor(Integrator integrator) {
   Model model;
   State s;
-  s.x = test::add_cloth_grid(model, 6, 0.5, 0.05, 0.1, 50.0, 0.01, /*bending=*/true);
+  s.x = test::add_cloth_grid(model, 6, 0.5, 0.01, 0.1, 20.0, 0.01, /*bending=*/true);
   s.v = Eigen::Matrix3Xd::Zero(3, s.x.cols());
   for (int i = 0; i < s.x.cols(); ++i) s.v.col(i) = Eigen::Vector3d(-s.x(2, i), -0.5, s.x(0, i));
   model.pinned.assign(static_cast<std::size_t>(s.x.cols()), false);
@@ -25,7 +25,7 @@ World cloth_on_floor(Integrator integrator) {
   model.colliders.push_back(Collider{Plane{Eigen::Vector3d::UnitY(), 0.0}, {0.5, 0.4, 0.0}});
   WorldSettings settings;
   settings.integrator = integrator;
-  settings.dt = 1e-3;
+  settings.dt = 2.5e-4;  // hω_max = 0.04: explicit Euler's energy grows by 1.7 in 300 steps
   return World(std::move(model), std::move(s), settings);
 }
 
@@ -37,10 +37,13 @@ TEST(WorldCheckpoint, ARestoredWorldStepsAsTheOriginalBitForBit) {
   for (Integrator i : all_integrators()) {
     SCOPED_TRACE(std::string(integrator_name(i)));
     World a = cloth_on_floor(i);
-    ASSERT_TRUE(test::run(a, 150));
+    // Before the cloth lands (at about step 60): Störmer–Verlet's and leapfrog's history is
+    // valid, and in the checkpoint.
+    ASSERT_TRUE(test::run(a, 30));
+    EXPECT_EQ(a.contact_count(), 0);
     const Checkpoint c = a.checkpoint();
     int contacts = 0;
-    for (int n = 0; n < 150; ++n) {
+    for (int n = 0; n < 270; ++n) {
       ASSERT_TRUE(a.step().ok());
       contacts += a.contact_count();
     }
@@ -49,8 +52,8 @@ TEST(WorldCheckpoint, ARestoredWorldStepsAsTheOriginalBitForBit) {
     World b = cloth_on_floor(i);  // built again, at t = 0, then restored
     b.restore(c);
     EXPECT_EQ(b.time(), c.time);
-    EXPECT_EQ(b.step_count(), 150);
-    ASSERT_TRUE(test::run(b, 150));
+    EXPECT_EQ(b.step_count(), 30);
+    ASSERT_TRUE(test::run(b, 270));
     EXPECT_TRUE(same_bits(a.state().x, b.state().x));
     EXPECT_TRUE(same_bits(a.state().v, b.state().v));
     EXPECT_EQ(a.time(), b.time());

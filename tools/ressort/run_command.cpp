@@ -258,6 +258,7 @@ RunResult simulate(const scene::Scene& scene, World& world, const std::filesyste
   if (checkpointing != nullptr) {
     std::error_code ignored;
     std::filesystem::remove(checkpointing->file, ignored);
+    std::filesystem::remove(checkpointing->file.string() + ".tmp", ignored);  // a killed write's
   }
   writer.commit();
   result.residual = scene::scene_residual(scene, world);
