@@ -28,7 +28,8 @@ inline constexpr const char* manifest_name = ".ressort-output";
 /// On a file system without RENAME_EXCHANGE (EINVAL), DIR is renamed aside, the staging
 /// directory renamed to DIR, and the old set removed: a kill between those two renames leaves
 /// no DIR at all (still no mix). The guarantee is against the process dying, not against a
-/// power cut (nothing is fsync'ed). An OutputSet destroyed without commit() (an error, an
+/// power cut (nothing is fsync'ed here; `run --checkpoint-every` syncs its files at each
+/// checkpoint, checkpoint_file.hpp). An OutputSet destroyed without commit() (an error, an
 /// exception) removes its staging directory: DIR is untouched.
 ///
 /// DIR is replaced as a whole: a run's outputs are exactly the files of that run. So DIR must
