@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <optional>
@@ -581,6 +582,17 @@ long staging_pid(const std::filesystem::path& staging) {
   return std::strtol(name.c_str() + at + 9, nullptr, 10);
 }
 
+/// True if process `pid` is running: it exists and is not a zombie (killed, not yet reaped by
+/// a parent that does not wait, as a container's first process may not).
+bool running(long pid) {
+  if (pid <= 0 || ::kill(static_cast<pid_t>(pid), 0) != 0) return false;
+  std::ifstream stat(fmt::format("/proc/{}/stat", pid));
+  std::string line;
+  std::getline(stat, line);
+  const std::size_t close = line.rfind(')');  // "pid (comm) state …"; comm may hold spaces
+  return close == std::string::npos || close + 2 >= line.size() || line[close + 2] != 'Z';
+}
+
 }  // namespace
 
 int run_command(const RunOptions& options) {
@@ -650,7 +662,7 @@ int resume_command(const ResumeOptions& options) {
   const auto bad = [&](const std::string& what) {
     return error(exit_bad_input, fmt::format("{}: {}", file.string(), what));
   };
-  if (const long pid = staging_pid(staging); pid > 0 && ::kill(static_cast<pid_t>(pid), 0) == 0)
+  if (const long pid = staging_pid(staging); running(pid))
     return bad(fmt::format("its run is still going (process {})", pid));
   RunCheckpoint checkpoint;
   try {
