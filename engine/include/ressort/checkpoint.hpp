@@ -35,7 +35,7 @@ struct BodyCheckpoint {
   double guard_reference_energy = 0.0;  ///< the blow-up guard's E_ref, J (guard.hpp)
   double guard_energy_scale = 0.0;      ///< its E_scale, J
   bool rebase_guard = false;            ///< an input did work since the last rebase
-  /// Per particle: 1 if it touched a collider in the last step (the supports' "rested on it").
+  /// Per particle: 1 if it touched a collider in the last step (read by contact_forces()).
   std::vector<std::uint8_t> touched;
   int contacts = 0;                    ///< particle–collider contacts in the last step
   std::int64_t force_evaluations = 0;  ///< F(x, v) evaluations by its steps so far
