@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace ressort::cli {
 
@@ -27,7 +28,8 @@ inline constexpr const char* manifest_name = ".ressort-output";
 /// On a file system without RENAME_EXCHANGE (EINVAL), DIR is renamed aside, the staging
 /// directory renamed to DIR, and the old set removed: a kill between those two renames leaves
 /// no DIR at all (still no mix). The guarantee is against the process dying, not against a
-/// power cut (nothing is fsync'ed). An OutputSet destroyed without commit() (an error, an
+/// power cut (nothing is fsync'ed here; `run --checkpoint-every` syncs its files at each
+/// checkpoint, checkpoint_file.hpp). An OutputSet destroyed without commit() (an error, an
 /// exception) removes its staging directory: DIR is untouched.
 ///
 /// DIR is replaced as a whole: a run's outputs are exactly the files of that run. So DIR must
@@ -41,8 +43,11 @@ class OutputSet {
   /// that were killed, and creates this run's staging directory. Throws std::runtime_error
   /// (or std::filesystem::filesystem_error) when `dir` is not replaceable or the staging
   /// directory cannot be created. `run_id`: that of another set of the same run (default: a
-  /// new one).
-  OutputSet(std::filesystem::path dir, std::string command, std::string run_id = {});
+  /// new one). `adopt`: the staging directory of a killed run into `dir` to continue (`ressort
+  /// resume`, with that run's id): it is renamed to this process's staging name first, so the
+  /// removal of killed runs' directories spares it.
+  OutputSet(std::filesystem::path dir, std::string command, std::string run_id = {},
+            const std::filesystem::path& adopt = {});
   ~OutputSet();
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
@@ -76,6 +81,9 @@ class OutputSet {
   std::string run_id_;
   bool committed_ = false;
 };
+
+/// The staging directories of runs into `dir` that exist now (killed or running), in name order.
+std::vector<std::filesystem::path> staging_directories(const std::filesystem::path& dir);
 
 /// True when `path` is `dir` or inside it, compared as absolute, normalized paths.
 bool path_within(const std::filesystem::path& path, const std::filesystem::path& dir);
