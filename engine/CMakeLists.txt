@@ -34,6 +34,7 @@ add_library(ressort_engine
   src/integrators/heun.cpp
   src/integrators/rk4.cpp
   src/integrators/implicit_euler.cpp
+  src/integrators/implicit_supports.cpp
   src/integrators/fast_mass_spring.cpp
 )
 add_library(ressort::engine ALIAS ressort_engine)

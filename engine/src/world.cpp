@@ -195,6 +195,7 @@ struct World::Impl {
     Buffers& buf = b.buffers;
     State& next = b.next;
     buf.want_elastic = wants_energy();
+    const contacts::StageSupports supports{b.model.get(), colliders};
     // The integrator, chosen once per step (never per spring).
     switch (settings.integrator) {
       case Integrator::explicit_euler:
@@ -204,22 +205,22 @@ struct World::Impl {
         semi_implicit_euler_step(dyn, buf, b.state, next, h);
         break;
       case Integrator::stormer_verlet:
-        stormer_verlet_step(dyn, buf, b.state, next, h);
+        stormer_verlet_step(dyn, buf, b.state, next, h, supports);
         break;
       case Integrator::leapfrog:
-        leapfrog_step(dyn, buf, b.state, next, h);
+        leapfrog_step(dyn, buf, b.state, next, h, supports);
         break;
       case Integrator::taylor2:
         taylor2_step(dyn, buf, b.state, next, h);
         break;
       case Integrator::midpoint:
-        midpoint_step(dyn, buf, b.state, next, h);
+        midpoint_step(dyn, buf, b.state, next, h, supports);
         break;
       case Integrator::heun:
-        heun_step(dyn, buf, b.state, next, h);
+        heun_step(dyn, buf, b.state, next, h, supports);
         break;
       case Integrator::rk4:
-        rk4_step(dyn, buf, b.state, next, h);
+        rk4_step(dyn, buf, b.state, next, h, supports);
         break;
       case Integrator::implicit_euler:
         if (!b.implicit) b.implicit = std::make_unique<ImplicitEuler>(dyn);
@@ -248,7 +249,14 @@ struct World::Impl {
     // state behind the back of Störmer–Verlet and leapfrog, which then restart from [x, v].
     b.contacts = 0;
     if (!colliders.empty()) {
-      b.contacts = contacts::resolve_contacts(*b.model, colliders, b.state, next, h, b.touched);
+      // Implicit Euler keeps the contacts for its constrained solve (implicit_supports.cpp).
+      std::vector<contacts::SupportContact>* records = nullptr;
+      if (b.implicit && settings.integrator == Integrator::implicit_euler) {
+        records = &b.implicit->support_contacts();
+        records->clear();
+      }
+      b.contacts =
+          contacts::resolve_contacts(*b.model, colliders, b.state, next, h, b.touched, records);
       if (b.contacts > 0) buf.history_valid = false;
     }
     b.step_evaluations += dyn.evaluations() - evaluations_before;
@@ -282,20 +290,21 @@ struct World::Impl {
     });
   }
 
-  // Implicit Euler re-solves with the particles a support or a collision moved held where they
-  // were put (the constrained solve), then the collisions project once more: the re-solve moves
-  // the free particles.
+  // Implicit Euler re-solves with the supports as constraints (stick or slide decided on the
+  // constrained solve, implicit_supports.cpp) and the particles a collision moved held where
+  // they were put, then the collisions project once more: the re-solve moves the free particles.
   void implicit_constrained_solve(double h) {
     bool resolved = false;
     each_body([&](Body& b) {
       const bool collided = b.collided_any;
       if (b.contacts == 0 && !collided) return;
+      b.contacts =
+          b.implicit->solve_with_supports(collided ? &b.collided : nullptr, b.state, b.next, h,
+                                          b.touched, settings.solver, solver_stats);
       if (collided) {
         for (std::size_t i = 0; i < b.touched.size(); ++i)
           b.collided[i] = b.collided[i] || b.touched[i];
       }
-      b.implicit->resolve_with_fixed(collided ? b.collided : b.touched, b.state, b.next, h,
-                                     settings.solver, solver_stats);
       resolved = resolved || collided;
     });
     if (resolved) collide(h, /*again=*/true);

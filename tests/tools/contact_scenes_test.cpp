@@ -60,11 +60,14 @@ TEST_F(RunCommand, EveryContactSceneRunsWithEveryIntegratorWithoutNaN) {
   }
 }
 
-// The drape comes to rest with the scene's integrator (semi-implicit Euler) and with
-// implicit-euler; its last frame has every particle outside the sphere of radius 0.2 m (1e-12 m:
+// The drape comes to rest with the scene's integrator (semi-implicit Euler), implicit-euler and
+// the multistage and multistep schemes stable at its step (their stages see the supports,
+// engine/README.md §8.3; before, rk4, Störmer–Verlet and leapfrog kept ~0.1 m g and ran to the
+// end); its last frame has every particle outside the sphere of radius 0.2 m (1e-12 m:
 // round-off of the projection, CSV values are printed with 17 digits).
 TEST_F(RunCommand, DrapeReachesEquilibriumOutsideTheSphere) {
-  for (const char* integrator : {"semi-implicit-euler", "implicit-euler"}) {
+  for (const char* integrator :
+       {"semi-implicit-euler", "implicit-euler", "rk4", "stormer-verlet", "leapfrog"}) {
     const std::string out = std::string("drape_") + integrator;
     const Result r =
         run(scene("drape") + " --until-equilibrium --integrator " + integrator + " --out " + out);

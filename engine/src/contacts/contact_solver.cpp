@@ -18,8 +18,10 @@ constexpr std::size_t kMaxTouches = 8;
 constexpr double kTouching = 1e-9;
 }  // namespace
 
-int resolve_contacts(const Model& model, std::span<const PlacedCollider> colliders, const State& in,
-                     State& out, double h, std::vector<char>& touched_particles) {
+int project_onto_supports(const Model& model, std::span<const PlacedCollider> colliders,
+                          const State& in, Eigen::Matrix3Xd& x_out, Eigen::Matrix3Xd& v_out,
+                          double t, double h, std::vector<char>* touched_particles,
+                          std::vector<SupportContact>* records, bool resting_only) {
   int contacts = 0;
   for (int i = 0; i < model.size(); ++i) {
     if (model.is_pinned(i)) continue;
@@ -31,8 +33,9 @@ int resolve_contacts(const Model& model, std::span<const PlacedCollider> collide
       // on it at the start of the step and the predicted velocity presses into it (an integrator
       // that moves positions with the old velocity, like explicit Euler, would otherwise see a
       // sliding particle leave the surface every other step).
-      Proximity p = proximity(c, out.x.col(i), out.t);
-      const Eigen::Vector3d v_pred = out.v.col(i) - c.velocity;  // ṽ, relative to the collider
+      Proximity p = proximity(c, x_out.col(i), t);
+      const Eigen::Vector3d v_pred = v_out.col(i) - c.velocity;  // ṽ, relative to the collider
+      if (resting_only && proximity(c, in.x.col(i), in.t).distance > kTouching) continue;
       if (p.distance > 0.0) {
         const Proximity start = proximity(c, in.x.col(i), in.t);
         if (start.distance > kTouching || v_pred.dot(start.normal) >= 0.0) continue;
@@ -53,21 +56,26 @@ int resolve_contacts(const Model& model, std::span<const PlacedCollider> collide
       } else {
         vt *= 1.0 - s.dynamic_friction * impulse / speed_t;
       }
-      out.v.col(i) = c.velocity + vn * n + vt;
+      v_out.col(i) = c.velocity + vn * n + vt;
       if (count < kMaxTouches) touched[count++] = {&c, vn_pred < 0.0};
+      if (records) records->push_back({i, &c, n, vn, impulse, vn_pred<0.0, count> 1});
       ++contacts;
     }
-    touched_particles[static_cast<std::size_t>(i)] = count > 0;
+    if (touched_particles) (*touched_particles)[static_cast<std::size_t>(i)] = count > 0;
     if (count == 0) continue;
+    if (records && count > 1) {
+      for (auto r = records->rbegin(); r != records->rend() && r->particle == i; ++r)
+        r->several = true;
+    }
     // Position: semi-implicit Euler from the start of the step with the corrected velocity, so a
     // sticking particle does not move at all; then onto the surface of every collider it pressed
     // into (it reached it during the step) and out of any it is still inside.
-    Eigen::Vector3d x = in.x.col(i) + h * out.v.col(i);
+    Eigen::Vector3d x = in.x.col(i) + h * v_out.col(i);
     for (std::size_t k = 0; k < count; ++k) {
-      const Proximity q = proximity(*touched[k].collider, x, out.t);
+      const Proximity q = proximity(*touched[k].collider, x, t);
       if (touched[k].pressing || q.distance < 0.0) x -= q.distance * q.normal;
     }
-    out.x.col(i) = x;
+    x_out.col(i) = x;
   }
   return contacts;
 }

@@ -86,6 +86,7 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
   dv_ = Eigen::VectorXd::Zero(3 * nf);
   prescribed_.resize(3 * nf);
   constrained_rhs_.resize(3 * nf);
+  reaction_ = Eigen::VectorXd::Zero(3 * nf);
   fixed_dof_.assign(static_cast<std::size_t>(3 * nf), 0);
 }
 
@@ -110,7 +111,7 @@ void ImplicitEuler::solve(const Eigen::VectorXd& rhs, const SolverSettings& sett
       iterate(cg_ic_);
       return;
     case LinearSolver::direct_ldlt: {
-      // The pattern never changes (resolve_with_fixed rewrites values only): order once.
+      // The pattern never changes (solve_constrained rewrites values only): order once.
       if (!analyzed_) ldlt_.analyzePattern(A_);
       analyzed_ = true;
       ldlt_.factorize(A_);
@@ -125,20 +126,59 @@ void ImplicitEuler::solve(const Eigen::VectorXd& rhs, const SolverSettings& sett
   }
 }
 
-void ImplicitEuler::resolve_with_fixed(const std::vector<char>& fixed, const State& in, State& out,
-                                       double h, const SolverSettings& settings,
-                                       SolverStats& stats) {
-  // Prescribed Δv on the fixed particles, zero elsewhere.
-  prescribed_.setZero();
-  for (std::size_t r = 0; r < free_.size(); ++r) {
-    const int p = free_[r];
-    const char f = fixed[static_cast<std::size_t>(p)];
-    for (int k = 0; k < 3; ++k) fixed_dof_[3 * r + static_cast<std::size_t>(k)] = f;
-    if (f) prescribed_.segment<3>(3 * static_cast<Eigen::Index>(r)) = out.v.col(p) - in.v.col(p);
+void ImplicitEuler::solve_constrained(const std::vector<Hold>& holds,
+                                      const SolverSettings& settings, SolverStats& stats) {
+  // The step's unconstrained matrix, kept for the reactions and for the next solve of the same
+  // step (each one rewrites A_'s values).
+  if (!saved_) {
+    A0_ = A_;
+    saved_ = true;
+  } else {
+    std::copy(A0_.valuePtr(), A0_.valuePtr() + A0_.nonZeros(), A_.valuePtr());
   }
-  // Symmetric elimination: b_free −= A_free,fixed Δv_fixed; then rows and columns of the fixed
-  // unknowns become the identity with right-hand side Δv_fixed, so CG returns them unchanged.
-  constrained_rhs_ = rhs_ - A_ * prescribed_;
+  if (blocks_.empty()) {
+    for (int bj = 0; bj < static_cast<int>(free_.size()); ++bj)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(A_, 3 * bj); it; ++it)
+        if (it.row() % 3 == 0) {
+          const int bi = static_cast<int>(it.row() / 3);
+          blocks_.push_back({bi, bj, block_offsets(bi, bj)});
+        }
+    rotated_.assign(free_.size(), 0);
+    frames_.assign(free_.size(), Eigen::Matrix3d::Identity());
+    impulse_.resize(rhs_.size());
+  }
+  // In each held particle's frame R (Q = diag(R)): Qᵀ A Q Δv' = Qᵀ (b + f), Δv = Q Δv', so that
+  // a held normal is one degree of freedom (Baraff & Witkin §5.3 filter the same directions).
+  for (std::size_t r = 0; r < free_.size(); ++r) {
+    const Hold& hold = holds[static_cast<std::size_t>(free_[r])];
+    const auto seg = 3 * static_cast<Eigen::Index>(r);
+    rotated_[r] = hold.held == 1;
+    frames_[r] = rotated_[r] ? hold.frame : Eigen::Matrix3d::Identity();
+    impulse_.segment<3>(seg) = hold.impulse;
+    constrained_rhs_.segment<3>(seg) =
+        frames_[r].transpose() * (rhs_.segment<3>(seg) + hold.impulse);
+    const Eigen::Vector3d dv = frames_[r].transpose() * hold.dv;
+    dv_.segment<3>(seg) = frames_[r].transpose() * dv_.segment<3>(seg);  // the warm start
+    for (int k = 0; k < 3; ++k) {
+      fixed_dof_[3 * r + static_cast<std::size_t>(k)] = k < hold.held;
+      prescribed_[seg + k] = k < hold.held ? dv[k] : 0.0;
+    }
+  }
+  double* values = A_.valuePtr();
+  for (const Block& b : blocks_) {
+    if (!rotated_[static_cast<std::size_t>(b.bi)] && !rotated_[static_cast<std::size_t>(b.bj)])
+      continue;
+    Eigen::Matrix3d m;
+    for (int q = 0; q < 3; ++q)
+      for (int p = 0; p < 3; ++p) m(p, q) = values[b.o.column[q] + p];
+    m = frames_[static_cast<std::size_t>(b.bi)].transpose() * m *
+        frames_[static_cast<std::size_t>(b.bj)];
+    for (int q = 0; q < 3; ++q)
+      for (int p = 0; p < 3; ++p) values[b.o.column[q] + p] = m(p, q);
+  }
+  // Symmetric elimination: b_free −= A_free,held Δv_held; then rows and columns of the held
+  // unknowns become the identity with right-hand side Δv_held, so the solver returns them.
+  constrained_rhs_ -= A_ * prescribed_;
   for (Eigen::Index col = 0; col < A_.outerSize(); ++col) {
     for (Eigen::SparseMatrix<double>::InnerIterator it(A_, col); it; ++it) {
       if (fixed_dof_[static_cast<std::size_t>(it.row())] ||
@@ -146,15 +186,18 @@ void ImplicitEuler::resolve_with_fixed(const std::vector<char>& fixed, const Sta
         it.valueRef() = it.row() == col ? 1.0 : 0.0;
       }
     }
-    if (fixed_dof_[static_cast<std::size_t>(col)]) constrained_rhs_[col] = prescribed_[col];
+    if (fixed_dof_[static_cast<std::size_t>(col)]) {
+      constrained_rhs_[col] = prescribed_[col];
+      dv_[col] = prescribed_[col];
+    }
   }
   solve(constrained_rhs_, settings, stats);
   for (std::size_t r = 0; r < free_.size(); ++r) {
-    const int p = free_[r];
-    if (fixed[static_cast<std::size_t>(p)]) continue;
-    out.v.col(p) = in.v.col(p) + dv_.segment<3>(3 * static_cast<Eigen::Index>(r));
-    out.x.col(p) = in.x.col(p) + h * out.v.col(p);
+    if (!rotated_[r]) continue;
+    const auto seg = 3 * static_cast<Eigen::Index>(r);
+    dv_.segment<3>(seg) = frames_[r] * dv_.segment<3>(seg);
   }
+  reaction_ = A0_ * dv_ - rhs_ - impulse_;
 }
 
 ImplicitEuler::BlockOffsets ImplicitEuler::block_offsets(int bi, int bj) const {
@@ -291,6 +334,7 @@ void ImplicitEuler::step(const State& in, State& out, double h, const SolverSett
         h * (force_.col(free_[r]) + h * kv_.col(free_[r]));
   }
 
+  saved_ = false;  // A_ is this step's unconstrained matrix again
   solve(rhs_, settings, stats);
 
   // v' = v + Δv, x' = x + h v' (pinned particles keep v = 0).

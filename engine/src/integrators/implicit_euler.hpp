@@ -13,6 +13,7 @@
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "contacts/contact_solver.hpp"
 #include "dynamics.hpp"
 #include "ressort/state.hpp"
 #include "ressort/world.hpp"
@@ -31,13 +32,46 @@ class ImplicitEuler {
   /// next step then equals that of a new world from the same state).
   void reset_warm_start() { dv_.setZero(); }
 
-  /// Solves the last step again with the velocities of the particles flagged in `fixed` held at
-  /// their values in `out` (the contact-resolved ones), as Dirichlet conditions on the same
-  /// system: the other particles then feel the supports through the springs within the step,
-  /// as Baraff & Witkin's constrained solve does (§5.3), instead of after it. Updates their
-  /// velocities and positions in `out`.
-  void resolve_with_fixed(const std::vector<char>& fixed, const State& in, State& out, double h,
-                          const SolverSettings& settings, SolverStats& stats);
+  /// A particle's constraint in a constrained solve (Baraff & Witkin 1998 §5.3): its velocity
+  /// change in the orthonormal frame `frame` (columns: the normal, two tangents), the first
+  /// `held` components prescribed to those of `dv` (0: free, 1: the normal only, 3: all), and
+  /// an applied impulse, N·s (sliding friction).
+  struct Hold {
+    int held = 0;
+    Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d dv = Eigen::Vector3d::Zero();       // m/s
+    Eigen::Vector3d impulse = Eigen::Vector3d::Zero();  // N·s
+  };
+
+  /// Solves the last step's system again under `holds` (one per particle; pinned ones ignored):
+  /// the held components become Dirichlet conditions by symmetric elimination in each held
+  /// particle's frame, so the matrix stays symmetric positive definite and every linear solver
+  /// applies. Afterwards velocity_change() and reaction() read the solution.
+  void solve_constrained(const std::vector<Hold>& holds, const SolverSettings& settings,
+                         SolverStats& stats);
+  /// Δv of a free particle in the last solve, m/s.
+  Eigen::Vector3d velocity_change(int particle) const {
+    return dv_.segment<3>(3 *
+                          static_cast<Eigen::Index>(reduced_[static_cast<std::size_t>(particle)]));
+  }
+  /// The constraint impulse on a free particle in the last constrained solve, N·s: what the
+  /// holds added to the unconstrained equations, A Δv − b − applied impulse (zero where free).
+  Eigen::Vector3d reaction(int particle) const {
+    return reaction_.segment<3>(
+        3 * static_cast<Eigen::Index>(reduced_[static_cast<std::size_t>(particle)]));
+  }
+
+  /// The projection's contacts of this step (filled by the world, read by solve_with_supports).
+  std::vector<contacts::SupportContact>& support_contacts() { return contacts_; }
+
+  /// The supports inside the step (integrators/implicit_supports.cpp, engine/README.md §8.3):
+  /// the step solved again with its contacts as constraints, stick or slide decided on the
+  /// constrained solve's reactions (an active set). Particles flagged in `held` (moved by a
+  /// collision) are held at their velocities in `out`. Updates `out` and `touched`; returns the
+  /// number of contacts kept.
+  int solve_with_supports(const std::vector<char>* held, const State& in, State& out, double h,
+                          std::vector<char>& touched, const SolverSettings& settings,
+                          SolverStats& stats);
 
  private:
   // Offsets into the matrix's value array of the three columns of one 3×3 block; rows of a
@@ -74,8 +108,29 @@ class ImplicitEuler {
   Eigen::Matrix3Xd force_, kv_;  // F and (∂F/∂x) v, 3×N
   Eigen::Matrix3Xd q_;           // predicted x + h v (Bullet's variant), 3×N
   Eigen::VectorXd rhs_, dv_;     // reduced 3·n_free vectors
-  Eigen::VectorXd prescribed_, constrained_rhs_;  // for resolve_with_fixed
-  std::vector<char> fixed_dof_;                   // per reduced degree of freedom
+  // solve_constrained: the unconstrained matrix of the step (copied on the first constrained
+  // solve of a step), every 3×3 block of the pattern, and the reduced work vectors.
+  struct Block {
+    int bi, bj;
+    BlockOffsets o;
+  };
+  Eigen::SparseMatrix<double> A0_;
+  bool saved_ = false;
+  std::vector<Block> blocks_;
+  Eigen::VectorXd prescribed_, constrained_rhs_, impulse_, reaction_;
+  std::vector<char> fixed_dof_;  // per reduced degree of freedom
+  std::vector<char> rotated_;    // per free particle
+  std::vector<Eigen::Matrix3d> frames_;
+  // solve_with_supports: the contacts and the active set's work arrays.
+  std::vector<contacts::SupportContact> contacts_;
+  std::vector<Hold> holds_;
+  std::vector<char> as_is_;  // per particle: held at its velocity in `out`
+  struct ContactMode {
+    int mode;              // 0 released, 1 stick, 2 slide, 3 held as projected
+    Eigen::Vector3d slip;  // sliding direction (unit, tangential)
+    double normal;         // λ_n of the last solve, N·s
+  };
+  std::vector<ContactMode> modes_;
   void solve(const Eigen::VectorXd& rhs, const SolverSettings& settings, SolverStats& stats);
 };
 

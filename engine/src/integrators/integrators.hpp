@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "contacts/contact_solver.hpp"
 #include "dynamics.hpp"
 #include "ressort/state.hpp"
 
@@ -37,14 +38,21 @@ struct Buffers {
   double elastic = 0.0;
 };
 
+// The multistage and multistep schemes project their stage states onto the supports
+// (engine/README.md §8.3): `supports` does nothing in a world without colliders.
 void explicit_euler_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
 void semi_implicit_euler_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out,
                               double h);
-void stormer_verlet_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
-void leapfrog_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
+void stormer_verlet_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h,
+                         const contacts::StageSupports& supports);
+void leapfrog_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h,
+                   const contacts::StageSupports& supports);
 void taylor2_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
-void midpoint_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
-void heun_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
-void rk4_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h);
+void midpoint_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h,
+                   const contacts::StageSupports& supports);
+void heun_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h,
+               const contacts::StageSupports& supports);
+void rk4_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h,
+              const contacts::StageSupports& supports);
 
 }  // namespace ressort

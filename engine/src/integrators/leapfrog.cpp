@@ -10,7 +10,11 @@ namespace ressort {
 // and keeps the reported velocity second order (engine/README.md §3.4). Velocity-dependent forces
 // (damping) at t + h see the predicted velocity v(t + h/2) + h/2 a(t), O(h²) from v(t + h):
 // with v(t + h/2) alone the damped scheme would drop to first order.
-void leapfrog_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h) {
+// With supports the predicted state [x(t + h), v(t + h/2) + h/2 a(t)] is projected onto them before
+// a(t + h) is evaluated (engine/README.md §8.3); a projection that moved a particle restarts the
+// scheme, as a contact does.
+void leapfrog_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h,
+                   const contacts::StageSupports& supports) {
   Eigen::Matrix3Xd& v_half = buf.history;
   if (!buf.history_valid) {
     dyn.acceleration(in.x, in.v, buf.next_a);
@@ -21,6 +25,7 @@ void leapfrog_step(const Dynamics& dyn, Buffers& buf, const State& in, State& ou
   }
   out.x = in.x + h * v_half;
   buf.vs = v_half + (0.5 * h) * buf.next_a;
+  if (supports.project(in, out.x, buf.vs, h) > 0) buf.history_valid = false;
   dyn.acceleration(out.x, buf.vs, buf.next_a, buf.want_elastic ? &buf.elastic : nullptr);
   out.v = v_half + (0.5 * h) * buf.next_a;
 }

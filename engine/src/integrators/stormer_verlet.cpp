@@ -11,7 +11,12 @@ namespace ressort {
 // v(t+h) = Δ(t+h)/h + h/2 a(t+h), second order, and a(t+h) is kept for the next step, so one
 // force evaluation per step. Velocity-dependent forces at t+h see the predicted velocity
 // Δ(t+h)/h + h/2 a(t), O(h²) from the true one, which keeps the scheme second order with damping.
-void stormer_verlet_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h) {
+//
+// With supports the predicted state [x(t+h), Δ(t+h)/h + h/2 a(t)] is projected onto them before
+// a(t+h) is evaluated (engine/README.md §8.3); a projection that moved a particle restarts the
+// scheme, as a contact does.
+void stormer_verlet_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h,
+                         const contacts::StageSupports& supports) {
   Eigen::Matrix3Xd& delta = buf.history;
   if (!buf.history_valid) {
     dyn.acceleration(in.x, in.v, buf.next_a);
@@ -21,6 +26,7 @@ void stormer_verlet_step(const Dynamics& dyn, Buffers& buf, const State& in, Sta
   delta += (h * h) * buf.next_a;  // buf.next_a holds a(t)
   out.x = in.x + delta;
   buf.vs = delta / h + (0.5 * h) * buf.next_a;
+  if (supports.project(in, out.x, buf.vs, h) > 0) buf.history_valid = false;
   dyn.acceleration(out.x, buf.vs, buf.next_a, buf.want_elastic ? &buf.elastic : nullptr);
   out.v = delta / h + (0.5 * h) * buf.next_a;
 }
