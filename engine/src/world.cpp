@@ -248,13 +248,14 @@ struct World::Impl {
     // Supports: a projection of the predicted state (contacts/contact_solver.hpp). It changes the
     // state behind the back of Störmer–Verlet and leapfrog, which then restart from [x, v].
     b.contacts = 0;
-    if (!colliders.empty()) {
-      // Implicit Euler keeps the contacts for its constrained solve (implicit_supports.cpp).
-      std::vector<contacts::SupportContact>* records = nullptr;
-      if (b.implicit && settings.integrator == Integrator::implicit_euler) {
+    // Implicit Euler keeps this step's contacts for its constrained solve (implicit_supports.cpp).
+    std::vector<contacts::SupportContact>* records = nullptr;
+    if (b.implicit) {
+      b.implicit->support_contacts().clear();
+      if (settings.integrator == Integrator::implicit_euler)
         records = &b.implicit->support_contacts();
-        records->clear();
-      }
+    }
+    if (!colliders.empty()) {
       b.contacts =
           contacts::resolve_contacts(*b.model, colliders, b.state, next, h, b.touched, records);
       if (b.contacts > 0) buf.history_valid = false;
