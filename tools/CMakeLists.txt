@@ -30,3 +30,10 @@ target_link_libraries(ressort PRIVATE ressort::compare)
 # `ressort sweep --submit slurm`: the sweep as a Slurm job array and a merge job (sbatch).
 target_sources(ressort PRIVATE ressort/slurm_submit.cpp)
 target_compile_definitions(ressort PRIVATE RESSORT_PLOTS_DIR="${PROJECT_SOURCE_DIR}/tools/plots")
+# The command's own files are command-line and report glue (CLI11's and fmt's templates): the
+# stepping runs in the engine, compiled at -O3. At -O1 they compile about a third faster, which
+# is most of a fresh clone's `tools/run` (README.md, "Quick start"). GCC 12 at -O1 reports
+# std::optional<double> as maybe uninitialized where it is not (as in the asan preset, also -O1).
+get_target_property(ressort_sources ressort SOURCES)
+set_source_files_properties(${ressort_sources}
+                            PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O1>;$<$<CONFIG:Release>:-Wno-maybe-uninitialized>")
