@@ -16,14 +16,19 @@ using namespace ressort_cli_test;
 // above a step the study found unstable, as measured (measured / predicted in brackets):
 // - contacts lower the limit: rk4 on cloth_on_floor (0.89), drape (0.95), jelly_drop (0.98,
 //   its landing; 1.005 without the floor) and jelly_stack (two jellies landing on each other, at
-//   the margin: 0.99–1.00), and impact_100mps's jelly hitting the floor at 100 m/s (0.47–0.58
-//   for all four);
+//   the margin: 0.99–1.00), Störmer–Verlet and leapfrog on cloth_on_floor (0.86) and drape
+//   (0.95, 0.96) since their stages see the supports (engine/README.md §8.3), and
+//   impact_100mps's jelly hitting the floor at 100 m/s (0.47–0.58 for all four);
 // - large deformation: millimetre_cloth sags under gravity far from its initial shape
 //   (0.81–0.87 for all four; the undamped prediction misses it alike).
 // The test fails on any miss outside this list.
 const std::set<std::string> kKnownMisses = {
     "cloth_on_floor/rk4",
+    "cloth_on_floor/stormer-verlet",
+    "cloth_on_floor/leapfrog",
     "drape/rk4",
+    "drape/stormer-verlet",
+    "drape/leapfrog",
     "jelly_drop/rk4",
     "jelly_stack/rk4",
     "impact_100mps/semi-implicit-euler",
