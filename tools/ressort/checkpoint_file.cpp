@@ -69,6 +69,7 @@ struct Reader {
   }
   void take(void* to, std::size_t n, const char* what) {
     if (n > bytes.size()) malformed(fmt::format("it ends inside {}", what));
+    if (n == 0) return;  // `to` may be null then (an empty matrix's data()): memcpy must not see it
     std::memcpy(to, bytes.data(), n);
     bytes.remove_prefix(n);
   }
