@@ -1128,9 +1128,8 @@ Checkpoint World::checkpoint() const {
     BodyCheckpoint& out = c.bodies.emplace_back();
     out.state = b.state;
     if (b.has_previous) out.previous = b.next;
-    const bool multistep = w.settings.integrator == Integrator::stormer_verlet ||
-                           w.settings.integrator == Integrator::leapfrog;
-    if (multistep && b.buffers.history_valid) {
+    // Valid only under a scheme that carries one (Buffers::prepare, restart()).
+    if (b.buffers.history_valid) {
       out.history = b.buffers.history;
       out.history_acceleration = b.buffers.next_a;
     }
@@ -1164,8 +1163,7 @@ void World::restore(const Checkpoint& c) {
     const BodyCheckpoint& bc = c.bodies[k];
     const Eigen::Index n = bodies[k]->model->size();
     const auto sized = [n](const Eigen::Matrix3Xd& m) { return m.cols() == n; };
-    const bool multistep =
-        c.integrator == Integrator::stormer_verlet || c.integrator == Integrator::leapfrog;
+    const bool multistep = carries_history(c.integrator);
     if (!sized(bc.state.x) || !sized(bc.state.v) ||
         (bc.previous && (!sized(bc.previous->x) || !sized(bc.previous->v))) ||
         (bc.history.cols() > 0 &&

@@ -6,7 +6,8 @@ void Buffers::prepare(Integrator integrator) {
   // Which arrays each scheme of engine/src/integrators/ reads or writes. `a` also holds the
   // world's last force pass of the step (first same as last) for every scheme that starts from
   // a(x, v): all but implicit Euler, Störmer–Verlet and leapfrog.
-  bool uses_a = false, uses_b = false, uses_cd = false, uses_stage = false, uses_multistep = false;
+  const bool uses_multistep = carries_history(integrator);
+  bool uses_a = false, uses_b = false, uses_cd = false, uses_stage = false;
   switch (integrator) {
     case Integrator::explicit_euler:
     case Integrator::semi_implicit_euler:
@@ -23,10 +24,8 @@ void Buffers::prepare(Integrator integrator) {
     case Integrator::rk4:
       uses_a = uses_b = uses_cd = uses_stage = true;
       break;
-    case Integrator::stormer_verlet:
+    case Integrator::stormer_verlet:  // carries_history
     case Integrator::leapfrog:
-      uses_multistep = true;
-      break;
     case Integrator::implicit_euler:
       break;
   }

@@ -132,9 +132,14 @@ void ImplicitEuler::solve(const Eigen::VectorXd& rhs, const SolverSettings& sett
 void ImplicitEuler::solve_constrained(const std::vector<Hold>& holds,
                                       const SolverSettings& settings, SolverStats& stats) {
   // The step's unconstrained matrix, kept for the reactions and for the next solve of the same
-  // step (each one rewrites A_'s values).
+  // step (each one rewrites A_'s values). The pattern never changes: it is copied once, and
+  // every later step copies the values only.
   if (!saved_) {
-    A0_ = A_;
+    if (A0_.nonZeros() != A_.nonZeros()) {
+      A0_ = A_;
+    } else {
+      std::copy(A_.valuePtr(), A_.valuePtr() + A_.nonZeros(), A0_.valuePtr());
+    }
     saved_ = true;
   } else {
     std::copy(A0_.valuePtr(), A0_.valuePtr() + A0_.nonZeros(), A_.valuePtr());

@@ -14,6 +14,12 @@
 
 namespace ressort {
 
+/// True for the schemes that carry a history from step to step (Störmer–Verlet's x(t − h),
+/// leapfrog's v(t − h/2), each with the a(t) of its last force pass).
+inline bool carries_history(Integrator integrator) {
+  return integrator == Integrator::stormer_verlet || integrator == Integrator::leapfrog;
+}
+
 /// Work arrays of the explicit integrators (3×N each) and the history of the multistep ones.
 /// Only the arrays of the scheme in use are allocated (prepare): semi-implicit Euler holds one,
 /// rk4 six (engine/README.md §16, "Memory").

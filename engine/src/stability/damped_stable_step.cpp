@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "integrators/integrators.hpp"
 #include "linear_network.hpp"
 #include "linear_step.hpp"
 #include "ressort/stability.hpp"
@@ -41,9 +42,7 @@ class StepMapSearch {
   }
 
   bool damped() const { return net_.damped(); }
-  bool carries_acceleration() const {
-    return integrator_ == Integrator::leapfrog || integrator_ == Integrator::stormer_verlet;
-  }
+  bool carries_acceleration() const { return carries_history(integrator_); }
 
   // True if no mode of Φ(h) grows faster than kRate per step.
   bool stable(double h) {

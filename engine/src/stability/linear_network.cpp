@@ -27,14 +27,13 @@ LinearNetwork::LinearNetwork(const Model& model, const Eigen::Matrix3Xd& x)
       transverse = s.stiffness;
     } else if (!f.degenerate) {
       transverse = s.stiffness * std::max(0.0, 1.0 - s.rest_length / f.length);
-      damped_ = damped_ || s.damping > 0.0;
     }
     // A degenerate spring (no direction) has no force and no Jacobian (§2.1): u = 0 and
     // transverse = 0 make both of its blocks zero.
     links_.push_back(
         {{static_cast<float>(u.x()), static_cast<float>(u.y()), static_cast<float>(u.z())},
          static_cast<float>(transverse)});
-    if (s.rest_length == 0.0) damped_ = damped_ || s.damping > 0.0;
+    if (s.rest_length == 0.0 || !f.degenerate) damped_ = damped_ || s.damping > 0.0;
   }
   damped_ = damped_ || model.viscous_drag > 0.0;
   if (model.gravitation) tidal_.resize(3, model.size());
