@@ -34,6 +34,5 @@ target_compile_definitions(ressort PRIVATE RESSORT_PLOTS_DIR="${PROJECT_SOURCE_D
 # stepping runs in the engine, compiled at -O3. At -O1 they compile about a third faster, which
 # is most of a fresh clone's `tools/run` (README.md, "Quick start"). GCC 12 at -O1 reports
 # std::optional<double> as maybe uninitialized where it is not (as in the asan preset, also -O1).
-get_target_property(ressort_sources ressort SOURCES)
-set_source_files_properties(${ressort_sources}
-                            PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O1>;$<$<CONFIG:Release>:-Wno-maybe-uninitialized>")
+target_compile_options(ressort PRIVATE $<$<CONFIG:Release>:-O1>
+                                       $<$<CONFIG:Release>:-Wno-maybe-uninitialized>)

@@ -3,11 +3,13 @@
 #include <Eigen/Geometry>
 #include <variant>
 
+#include "bullet_plugin/vectors.hpp"
+
 namespace ressort::compare::detail {
 
 namespace {
 
-btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+using bullet::detail::bt;
 
 /// The rotation taking the local +y axis to the unit vector `axis`.
 btQuaternion y_to(const Eigen::Vector3d& axis) {

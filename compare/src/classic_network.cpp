@@ -12,6 +12,7 @@
 #include "bullet_backend.hpp"
 #include "bullet_bodies_state.hpp"
 #include "bullet_colliders.hpp"
+#include "bullet_plugin/vectors.hpp"
 #include "ressort/compare/classic_calibration.hpp"
 #include "soft_body_state.hpp"
 
@@ -19,7 +20,7 @@ namespace ressort::compare::detail {
 
 namespace {
 
-btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+using bullet::detail::bt;
 
 class ClassicBackend final : public BulletBackend {
  public:

@@ -14,23 +14,15 @@
 #include "ressort/world.hpp"
 
 #include "text.hpp"
+#include "timing.hpp"
 
 namespace ressort::compare {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using detail::Clock;
+using detail::median;
+using detail::seconds_since;
 
 /// The smallest max-over-frames RMS error of the runs that did not fail, against `reference`.
 double smallest_error(const std::vector<RunResult>& runs, const ErrorNorm& norm,

@@ -15,13 +15,14 @@
 #include "bullet_backend.hpp"
 #include "bullet_bodies_state.hpp"
 #include "bullet_colliders.hpp"
+#include "bullet_plugin/vectors.hpp"
 #include "soft_body_state.hpp"
 
 namespace ressort::compare::detail {
 
 namespace {
 
-btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+using bullet::detail::bt;
 
 class DeformableBackend final : public BulletBackend {
  public:

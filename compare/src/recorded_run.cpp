@@ -8,16 +8,14 @@
 #include "ressort/scene/scene_world.hpp"
 #include "ressort/world.hpp"
 #include "text.hpp"
+#include "timing.hpp"
 
 namespace ressort::compare {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+using detail::Clock;
+using detail::seconds_since;
 
 WorldSettings ressort_settings(const scene::Scene& scene, const RunSpec& spec, double h) {
   WorldSettings s = scene.settings;

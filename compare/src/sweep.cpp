@@ -18,16 +18,13 @@
 #include "ressort/scene/scene_world.hpp"
 #include "ressort/stability.hpp"
 #include "text.hpp"
+#include "timing.hpp"
 
 namespace ressort::compare {
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using detail::median;
 
 std::int64_t power_of_two(int k) { return std::int64_t{1} << k; }
 

@@ -18,9 +18,8 @@ add_library(ressort_scene
 add_library(ressort::scene ALIAS ressort_scene)
 # Parsing and checking a scene file is done once per run and is nlohmann_json's templates: -O1
 # compiles it about a third faster than -O3 (tools/CMakeLists.txt), and no step runs here.
-get_target_property(ressort_scene_sources ressort_scene SOURCES)
-set_source_files_properties(${ressort_scene_sources}
-                            PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release>:-O1>;$<$<CONFIG:Release>:-Wno-maybe-uninitialized>")
+target_compile_options(ressort_scene PRIVATE $<$<CONFIG:Release>:-O1>
+                                             $<$<CONFIG:Release>:-Wno-maybe-uninitialized>)
 set_target_properties(ressort_scene PROPERTIES EXPORT_NAME scene OUTPUT_NAME ressort_scene)
 target_include_directories(ressort_scene
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

@@ -22,10 +22,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-bool mentions(const std::vector<std::string>& lines, const std::string& word) {
-  return std::any_of(lines.begin(), lines.end(),
-                     [&](const std::string& l) { return l.find(word) != std::string::npos; });
-}
+using test::mentions;
 
 /// A scene of `defs`, in order, their networks concatenated as Scene::model holds them, with
 /// gravity g and `colliders`.

@@ -10,10 +10,7 @@
 namespace ressort::compare {
 namespace {
 
-bool mentions(const std::vector<std::string>& lines, const std::string& word) {
-  return std::any_of(lines.begin(), lines.end(),
-                     [&](const std::string& l) { return l.find(word) != std::string::npos; });
-}
+using test::mentions;
 
 TEST(BulletMapping, OneStiffnessIsExact) {
   const test::Cloth cloth(8);

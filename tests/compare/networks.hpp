@@ -3,15 +3,23 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ressort/model.hpp"
 #include "ressort/scene/scene_loader.hpp"
 #include "ressort/state.hpp"
 
 namespace ressort::test {
+
+/// Whether any of `lines` (a mapping's notes, a report's lines) contains `word`.
+inline bool mentions(const std::vector<std::string>& lines, const std::string& word) {
+  return std::any_of(lines.begin(), lines.end(),
+                     [&](const std::string& l) { return l.find(word) != std::string::npos; });
+}
 
 /// A shipped scene, or nothing (with a GTest skip message from the caller) if the file does not
 /// exist yet.

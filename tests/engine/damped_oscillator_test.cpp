@@ -10,13 +10,7 @@
 namespace ressort {
 namespace {
 
-double error_at(const test::Oscillator& osc, Integrator integrator, double h, double T) {
-  World w = osc.world(integrator, h, false);
-  test::run(w, std::llround(T / h));
-  const auto [x, v] = test::displacement(w);
-  const auto [xe, ve] = osc.exact(w.state().t);
-  return std::hypot(x - xe, (v - ve) / osc.omega());
-}
+using test::error_at;
 
 // Same protocol as the undamped orders (4 halvings, ±0.2): damping enters the velocity-dependent
 // force, which Störmer–Verlet and leapfrog evaluate at the half-step velocity; they must stay

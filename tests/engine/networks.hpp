@@ -76,6 +76,16 @@ inline bool run(World& world, std::int64_t n) {
   return true;
 }
 
+/// The error ‖(x − x_exact, (v − v_exact)/ω)‖ of `osc` at time T stepped by `integrator` at h
+/// (guard off: the study wants the error, not a refusal).
+inline double error_at(const Oscillator& osc, Integrator integrator, double h, double T) {
+  World w = osc.world(integrator, h, /*guard=*/false);
+  run(w, std::llround(T / h));
+  const auto [x, v] = displacement(w);
+  const auto [xe, ve] = osc.exact(w.state().t);
+  return std::hypot(x - xe, (v - ve) / osc.omega());
+}
+
 /// The two-body Kepler problem of compare/scenes/kepler.json: G = 1, masses 1 and 1e-6 kg,
 /// semi-major axis a = 1 m, eccentricity e = 0.5, started at periapsis along x with the centre of
 /// mass at rest at the origin. Period T = 2π √(a³ / (G M)).

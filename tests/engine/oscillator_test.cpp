@@ -10,15 +10,7 @@
 namespace ressort {
 namespace {
 
-// Error ‖(x − x_exact, (v − v_exact)/ω)‖ at time T with step h.
-double error_at(const test::Oscillator& osc, Integrator integrator, double h, double T) {
-  World w = osc.world(integrator, h, /*guard=*/false);
-  const auto n = static_cast<std::int64_t>(std::llround(T / h));
-  test::run(w, n);
-  const auto [x, v] = test::displacement(w);
-  const auto [xe, ve] = osc.exact(w.state().t);
-  return std::hypot(x - xe, (v - ve) / osc.omega());
-}
+using test::error_at;
 
 // Mean of log2(e(h)/e(h/2)) over `halvings` halvings starting at h0 (engine/README.md §10).
 double measured_order(const test::Oscillator& osc, Integrator integrator, double h0, double T,

@@ -139,7 +139,7 @@ TEST(Wind, EachCornerOfAFreeTriangleGetsAThirdOfTheForceInAWorld) {
 // this model, which has no skin friction, exerts no force.) It starts horizontal, along the flow
 // (edge-on: no wind force), and falls.
 constexpr int kFly = 16, kHoist = 12;
-constexpr double kFrame = 1.0 / 60.0, kStep = 1.0 / 600.0;
+constexpr double kFlagFrame = 1.0 / 60.0, kFlagStep = 1.0 / 600.0;
 
 BodyDef flag() {
   BodyDef def = test::cloth_body(kFly, kHoist, Eigen::Vector3d(0.0, 0.0, -0.375),
@@ -164,7 +164,7 @@ struct FlagAngles {
 FlagAngles fly(std::optional<Wind> wind) {
   WorldSettings settings;
   settings.integrator = Integrator::semi_implicit_euler;
-  settings.dt = kStep;
+  settings.dt = kFlagStep;
   settings.max_substeps = 10;
   World world(settings, Eigen::Vector3d(0.0, -9.81, 0.0));
   const BodyDef def = flag();
@@ -173,7 +173,7 @@ FlagAngles fly(std::optional<Wind> wind) {
   FlagAngles out;
   int samples = 0;
   for (int frame = 0; frame < 240; ++frame) {
-    const FrameReport& report = world.step(kFrame);
+    const FrameReport& report = world.step(kFlagFrame);
     EXPECT_EQ(report.substeps, 10);
     EXPECT_EQ(report.dropped_time, 0.0);
     EXPECT_FALSE(report.refused) << world.status().message();

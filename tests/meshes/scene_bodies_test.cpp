@@ -13,6 +13,7 @@
 
 #include "ressort/scene/scene_loader.hpp"
 #include "ressort/scene/scene_world.hpp"
+#include "scene_test_support.hpp"
 
 namespace {
 
@@ -25,14 +26,8 @@ using ressort::scene::SceneError;
 const fs::path test_scenes = RESSORT_TEST_SCENES_DIR;
 const fs::path models = RESSORT_MODELS_DIR;
 
-std::string load_error(const fs::path& file, const std::vector<std::string>& overrides = {}) {
-  try {
-    load_scene(file, overrides);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "(loaded)";
-}
+using scene_test::BadCase;
+using scene_test::load_error;
 
 // ---------------------------------------------------------------------------------------------
 // The two-body test scene: a particle block (8 particles) above a mesh cloth (16 × 16)
@@ -361,13 +356,6 @@ TEST_F(BodyFiles, AMeshBodyNamesItsOwnPointers) {
 }
 
 /// One bad two-body scene: the edit of `two` and the whole message it must give.
-struct BadCase {
-  const char* name;
-  const char* from;
-  const char* to;
-  const char* message;
-};
-
 class BadBodies : public BodyFiles, public ::testing::WithParamInterface<BadCase> {};
 
 TEST_P(BadBodies, GiveTheirOneLineMessage) {
@@ -380,7 +368,7 @@ TEST_P(BadBodies, GiveTheirOneLineMessage) {
   "(move it into a body of /bodies, or remove /bodies; the keys of one body are particles, pins, " \
   "springs, mesh, forces and collision)"
 
-const BadCase bad_cases[] = {
+const BadCase bad_body_cases[] = {
     // Both forms at once: a top-level body key beside "bodies".
     {"both_particles", "\"bodies\"",
      "\"particles\": [{\"position\": [0, 0, 0], \"mass\": 1}], \"bodies\"",
@@ -455,7 +443,7 @@ const BadCase bad_cases[] = {
      "particles a scene of their own)"},
 };
 
-INSTANTIATE_TEST_SUITE_P(Loader, BadBodies, ::testing::ValuesIn(bad_cases),
+INSTANTIATE_TEST_SUITE_P(Loader, BadBodies, ::testing::ValuesIn(bad_body_cases),
                          [](const ::testing::TestParamInfo<BadCase>& info) {
                            return std::string(info.param.name);
                          });

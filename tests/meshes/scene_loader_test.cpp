@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ressort/scene/scene_loader.hpp"
+#include "scene_test_support.hpp"
 
 namespace {
 
@@ -24,15 +25,8 @@ using ressort::scene::SceneError;
 const fs::path scenes_dir = RESSORT_SCENES_DIR;
 const fs::path bad_scenes_dir = RESSORT_BAD_SCENES_DIR;
 
-/// The message load_scene throws, or "(loaded)" if it does not throw.
-std::string load_error(const fs::path& file, const std::vector<std::string>& overrides = {}) {
-  try {
-    load_scene(file, overrides);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "(loaded)";
-}
+using scene_test::BadCase;
+using scene_test::load_error;
 
 // ---------------------------------------------------------------------------------------------
 // Shipped scenes
@@ -275,13 +269,6 @@ TEST_F(SceneFiles, DurationNotAMultipleOfDtRoundsToTheNearestStep) {
 }
 
 /// One bad scene: the edit of the base scene and the whole message it must give.
-struct BadCase {
-  const char* name;     ///< test name and file stem
-  const char* from;     ///< text of the base scene to replace
-  const char* to;       ///< replacement
-  const char* message;  ///< expected what(), exactly
-};
-
 class BadScene : public SceneFiles, public ::testing::WithParamInterface<BadCase> {};
 
 TEST_P(BadScene, GivesItsOneLineMessage) {

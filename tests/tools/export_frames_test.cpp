@@ -9,19 +9,13 @@
 #include <sstream>
 #include <string>
 
+#include "cli_fixture.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path cli = RESSORT_CLI;
-const fs::path scenes = RESSORT_SCENES_DIR;
-
-std::string quote(const fs::path& p) {
-  std::string quoted(1, '\'');
-  quoted += p.string();
-  quoted += '\'';
-  return quoted;
-}
+namespace cli_test = ressort_cli_test;
 
 class ExportFrames : public ::testing::Test {
  protected:
@@ -39,9 +33,9 @@ class ExportFrames : public ::testing::Test {
   int run(const std::string& args) {
     // Built by appending: g++ 12 warns falsely (-Wrestrict) on "literal" + std::string chains.
     std::string command = "cd ";
-    command += quote(dir_);
+    command += cli_test::quote(dir_);
     command += " && ";
-    command += quote(cli);
+    command += cli_test::quote(cli_test::cli);
     command += " run ";
     command += args;
     command += " > out.txt 2> err.txt";
@@ -67,9 +61,9 @@ int vertex_lines(const fs::path& file) {
 
 TEST_F(ExportFrames, JellyDropWritesOneObjPerFrame) {
   // 0.1 s at 60 frames/s: frames 0 … 6.
-  ASSERT_EQ(
-      run(quote(scenes / "jelly_drop.json") + " --duration 0.1 --export-frames frames --out csv"),
-      0)
+  ASSERT_EQ(run(cli_test::quote(cli_test::scenes_dir / "jelly_drop.json") +
+                " --duration 0.1 --export-frames frames --out csv"),
+            0)
       << err_;
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir_ / "frames")) {
@@ -84,8 +78,9 @@ TEST_F(ExportFrames, JellyDropWritesOneObjPerFrame) {
 
 TEST_F(ExportFrames, PlyAndGlbFormats) {
   for (const std::string format : {"ply", "glb"}) {
-    ASSERT_EQ(run(quote(scenes / "jelly_drop.json") + " --duration 0.02 --export-frames " + format +
-                  " --export-format " + format + " --out csv"),
+    ASSERT_EQ(run(cli_test::quote(cli_test::scenes_dir / "jelly_drop.json") +
+                  " --duration 0.02 --export-frames " + format + " --export-format " + format +
+                  " --out csv"),
               0)
         << err_;
     EXPECT_TRUE(fs::exists(dir_ / format / ("jelly_drop_000001." + format))) << format;
@@ -93,16 +88,20 @@ TEST_F(ExportFrames, PlyAndGlbFormats) {
 }
 
 TEST_F(ExportFrames, BadRequestsExit2AndWriteNothing) {
-  EXPECT_EQ(run(quote(scenes / "oscillator.json") + " --export-frames frames --out csv"), 2);
+  EXPECT_EQ(run(cli_test::quote(cli_test::scenes_dir / "oscillator.json") +
+                " --export-frames frames --out csv"),
+            2);
   EXPECT_EQ(err_,
             "ressort: error: --export-frames: oscillator.json has no \"mesh\" section, so no "
             "surface to export\n");
   std::ofstream(dir_ / "taken") << "a file";
-  EXPECT_EQ(run(quote(scenes / "jelly_drop.json") + " --export-frames taken --out csv"), 2);
+  EXPECT_EQ(run(cli_test::quote(cli_test::scenes_dir / "jelly_drop.json") +
+                " --export-frames taken --out csv"),
+            2);
   EXPECT_EQ(err_, "ressort: error: --export-frames taken: exists and is not a directory\n");
-  EXPECT_EQ(
-      run(quote(scenes / "jelly_drop.json") + " --export-frames f --export-format fbx --out csv"),
-      2);
+  EXPECT_EQ(run(cli_test::quote(cli_test::scenes_dir / "jelly_drop.json") +
+                " --export-frames f --export-format fbx --out csv"),
+            2);
   EXPECT_FALSE(fs::exists(dir_ / "csv"));
   EXPECT_FALSE(fs::exists(dir_ / "frames"));
   EXPECT_FALSE(fs::exists(dir_ / "f"));

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <optional>
 
+#include "command_error.hpp"
 #include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "ressort/compare/comparison.hpp"
@@ -22,11 +23,6 @@
 namespace ressort::cli {
 
 namespace {
-
-int error(int code, const std::string& message) {
-  std::cerr << "ressort: error: " << message << '\n';
-  return code;
-}
 
 std::string per_step(double s) {
   return s < 1e-3 ? fmt::format("{:.3g} us", 1e6 * s) : fmt::format("{:.3g} ms", 1e3 * s);

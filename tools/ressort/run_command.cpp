@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "checkpoint_file.hpp"
+#include "command_error.hpp"
 #include "frame_writer.hpp"
 #include "interrupt.hpp"
 #include "output_dir.hpp"
@@ -33,11 +34,6 @@ namespace ressort::cli {
 namespace {
 
 /// Prints one error line on stderr and returns `code`.
-int error(int code, const std::string& message) {
-  std::cerr << "ressort: error: " << message << '\n';
-  return code;
-}
-
 /// What a run did, for the summary.
 struct RunResult {
   std::int64_t steps = 0;                      ///< steps accepted

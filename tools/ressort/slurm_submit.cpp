@@ -15,6 +15,7 @@
 #include <iostream>
 #include <optional>
 
+#include "command_error.hpp"
 #include "output_set.hpp"
 #include "partial_file.hpp"
 #include "run_command.hpp"
@@ -26,11 +27,6 @@ namespace ressort::cli {
 namespace fs = std::filesystem;
 
 namespace {
-
-int error(int code, const std::string& message) {
-  std::cerr << "ressort: error: " << message << '\n';
-  return code;
-}
 
 /// The first executable `name` in $PATH, or nothing.
 std::optional<fs::path> find_on_path(const std::string& name) {

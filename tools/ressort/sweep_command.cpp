@@ -10,6 +10,7 @@
 #include <optional>
 #include <thread>
 
+#include "command_error.hpp"
 #include "interrupt.hpp"
 #include "output_dir.hpp"
 #include "plots_dir.hpp"
@@ -25,11 +26,6 @@ namespace ressort::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-int error(int code, const std::string& message) {
-  std::cerr << "ressort: error: " << message << '\n';
-  return code;
-}
 
 std::string duration_text(double s) {
   const auto whole = static_cast<long long>(s + 0.5);
