@@ -48,6 +48,11 @@ target_link_libraries(ressort_engine PUBLIC Eigen3::Eigen
 # Determinism: same binary and inputs give bit-identical trajectories (no fused multiply-add
 # contraction that depends on the optimizer's choices). engine/README.md §11.
 target_compile_options(ressort_engine PRIVATE -ffp-contract=off)
+# Neither errno from std::sqrt nor floating-point traps are read anywhere (the values are the
+# same): with them GCC keeps a scalar call path for negative arguments and will not turn a
+# comparison into a select, so it cannot vectorise a loop of square roots and guarded divisions
+# (fast mass-spring's local step, engine/README.md §16).
+target_compile_options(ressort_engine PRIVATE -fno-math-errno -fno-trapping-math)
 # The engine chooses its threads (WorldSettings::threads, the spring pass only): Eigen, compiled
 # with OpenMP on, would otherwise split its own products over every core on its own, a pool
 # whose spinning threads slowed two implicit-Euler tests run side by side 7-fold.

@@ -18,10 +18,13 @@ namespace {
 using namespace ressort;
 
 World hanging_cloth(int n, Integrator integrator, double dt, bool guard, int threads = 1,
-                    LinearSolver method = LinearSolver::cg_jacobi) {
+                    LinearSolver method = LinearSolver::cg_jacobi, bool bending = false) {
   Model model;
   State state;
-  state.x = test::add_cloth_grid(model, n, 1.0, 0.0, 1.0, 1000.0, 0.05, /*bending=*/false);
+  state.x = test::add_cloth_grid(model, n, 1.0, 0.0, 1.0, 1000.0, 0.05, bending);
+  // Bending springs (two spacings long) ten times softer, as compare/scenes/hanging_cloth.json.
+  for (Spring& s : model.springs)
+    if (s.rest_length > 1.9 / (n - 1)) s.stiffness = 100.0;
   // Hung in the xy plane: rows go down from y = 0.
   for (int i = 0; i < n * n; ++i) std::swap(state.x(1, i), state.x(2, i));
   state.x.row(1) = -state.x.row(1).array() - 0.5;
@@ -134,6 +137,16 @@ void BM_FastMassSpring(benchmark::State& st) {
     if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
 }
 
+// A game's frame (README.md, "Playground"): the cloth with bending springs too (100 N/m), one
+// fast mass-spring step of h = 1/60 s with 10 iterations.
+void BM_FastMassSpringFrame(benchmark::State& st) {
+  World world = hanging_cloth(static_cast<int>(st.range(0)), Integrator::fast_mass_spring,
+                              1.0 / 60.0, true, 1, LinearSolver::cg_jacobi, /*bending=*/true);
+  if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
+  for (auto _ : st)
+    if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
+}
+
 BENCHMARK(BM_SemiImplicit)
     ->ArgNames({"n", "guard", "threads"})
     ->ArgsProduct({{32, 64, 128, 256}, {1, 0}, {1}})
@@ -158,6 +171,7 @@ BENCHMARK(BM_FastMassSpring)
     ->ArgNames({"n", "iterations"})
     ->ArgsProduct({{32, 64, 128, 256}, {10}})
     ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastMassSpringFrame)->ArgName("n")->Arg(64)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

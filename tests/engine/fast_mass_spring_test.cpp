@@ -157,5 +157,36 @@ TEST(FastMassSpring, StableFarBeyondTheExplicitLimit) {
   }
 }
 
+// Spring damping is implicit (in the constant matrix D, isotropic): stable at a game's step
+// however large h c/m is. The 64×64 hanging cloth of compare/scenes/hanging_cloth.json (1 kg,
+// k = 1000 N/m, bending 100 N/m, c = 0.05 N·s/m on every spring) at h = 1/60 s has
+// h c/m = 3.4 per spring; when the damping across the springs was taken back explicitly (an
+// anti-damping term), the guard stopped this run at step 18, its energy up from 4.9 to 140 J
+// (engine/README.md §3.11). Run with the guard on for 3 s: every step must be accepted, and
+// the mechanical energy may not end above where it started (gravity and damping only).
+TEST(FastMassSpring, DampedClothAtAGameStepIsAccepted) {
+  constexpr int n = 64;
+  Model model;
+  State s;
+  s.x = test::add_cloth_grid(model, n, 1.0, 0.0, 1.0, 1000.0, 0.05, /*bending=*/true);
+  for (Spring& spring : model.springs)
+    if (spring.rest_length > 1.9 / (n - 1)) spring.stiffness = 100.0;  // the bending springs
+  for (int i = 0; i < n * n; ++i) std::swap(s.x(1, i), s.x(2, i));     // hung in the xy plane
+  s.x.row(1) = -s.x.row(1).array();
+  s.v = Eigen::Matrix3Xd::Zero(3, n * n);
+  model.pinned.assign(static_cast<std::size_t>(n * n), false);
+  model.pinned[0] = model.pinned[n - 1] = true;
+  model.gravity = Eigen::Vector3d(0.0, -kG, 0.0);
+  const double h = 1.0 / 60.0;
+  EXPECT_GT(h * 0.05 / model.mass[1], 3.0);
+  WorldSettings settings;
+  settings.integrator = Integrator::fast_mass_spring;
+  settings.dt = h;
+  World world(std::move(model), std::move(s), settings);
+  const double e0 = world.energy().total();
+  for (int step = 0; step < 180; ++step) ASSERT_TRUE(world.step().ok()) << "step " << step;
+  EXPECT_LE(world.energy().total(), e0);
+}
+
 }  // namespace
 }  // namespace ressort

@@ -1,22 +1,11 @@
 #include "integrators/fast_mass_spring.hpp"
 
 #include <Eigen/SparseCore>
+#include <cmath>
 
 #include "forces/springs.hpp"
 
 namespace ressort {
-
-namespace {
-// The direction part of the local step: d = L0 u, the point of the sphere |d| = L0 nearest to
-// the spring's current vector e = x_j − x_i (Liu et al. 2013, §4.2). A degenerate spring has no
-// direction: d = e, so it pulls nothing, as spring_force takes its force as zero; a spring of
-// zero rest length keeps d = 0 (force k e, smooth through ℓ = 0).
-Eigen::Vector3d projected(const forces::SpringFrame& f, const Spring& s) {
-  if (s.rest_length == 0.0) return Eigen::Vector3d::Zero();
-  if (f.degenerate) return f.d;
-  return s.rest_length * f.u;
-}
-}  // namespace
 
 bool FastMassSpring::matrix_is_current(double h) {
   if (factored_ && generation_ == dyn_.generation() && signature_.front() == h) return true;
@@ -78,8 +67,22 @@ void FastMassSpring::factor(double h) {
   factored_ = llt_.info() == Eigen::Success;
   ++factorizations_;
   permutation_ = llt_.permutationP().indices();
+  lower_rows_ = llt_.matrixL().nestedExpression();
+  const std::size_t m = model.springs.size();
+  for (auto* v : {&from_, &to_, &row_from_, &row_to_}) v->resize(m);
+  for (auto* v : {&weight_, &rest_, &dx_, &dy_, &dz_, &pull_}) v->resize(m);
+  for (std::size_t t = 0; t < m; ++t) {
+    const Spring& s = model.springs[t];
+    const int ri = reduced_[static_cast<std::size_t>(s.i)];
+    const int rj = reduced_[static_cast<std::size_t>(s.j)];
+    from_[t] = 3 * s.i;
+    to_[t] = 3 * s.j;
+    row_from_[t] = 3 * (ri >= 0 ? ri : nf);
+    row_to_[t] = 3 * (rj >= 0 ? rj : nf);
+  }
   b0_.resize(3, nf);
-  rhs_.resize(3, nf);
+  rhs_.resize(3, nf + 1);  // the spare last column takes the pinned ends' pulls
+  p_.resize(3, n);
   x_.resize(3, nf);
   previous_.resize(3, nf);
   z_.resize(3, nf);
@@ -87,29 +90,111 @@ void FastMassSpring::factor(double h) {
   end_.resize(3, n);
 }
 
-// A = P⁻¹ L Lᵀ P⁻ᵀ: x = Pᵀ L⁻ᵀ L⁻¹ P b, the substitutions written here over Eigen's factor
-// (compressed columns, the diagonal first in each) so that one pass over L serves the three
-// coordinates, stored interleaved: Eigen's own solve takes them one at a time, 2.3-3× slower
-// on the cloths of engine/README.md §16 (measured 0.93 / 0.40 ms at 32², 6.4 / 2.7 ms at 64²).
-// Agrees with Eigen's solve to round-off (1e-16 on those cloths).
+namespace {
+// Σ_k value[k] z_{index[k]} over k in [begin, end) for the three interleaved coordinates of z,
+// summed in two interleaved halves: one running sum is a chain of dependent additions, two let
+// the processor overlap them.
+Eigen::Vector3d sparse_dot(const int* index, const double* value, int begin, int end,
+                           const double* z) {
+  double a0 = 0.0, a1 = 0.0, a2 = 0.0, b0 = 0.0, b1 = 0.0, b2 = 0.0;
+  int k = begin;
+  for (; k + 1 < end; k += 2) {
+    const double* za = z + 3 * index[k];
+    const double* zb = z + 3 * index[k + 1];
+    const double va = value[k], vb = value[k + 1];
+    a0 += va * za[0];
+    a1 += va * za[1];
+    a2 += va * za[2];
+    b0 += vb * zb[0];
+    b1 += vb * zb[1];
+    b2 += vb * zb[2];
+  }
+  if (k < end) {
+    const double* za = z + 3 * index[k];
+    a0 += value[k] * za[0];
+    a1 += value[k] * za[1];
+    a2 += value[k] * za[2];
+  }
+  return {a0 + b0, a1 + b1, a2 + b2};
+}
+}  // namespace
+
+// A = P⁻¹ L Lᵀ P⁻ᵀ: x = Pᵀ L⁻ᵀ L⁻¹ P b, the substitutions written here over Eigen's factor so
+// that one pass over L serves the three coordinates, stored interleaved: Eigen's own solve takes
+// them one at a time, 2.3-3× slower on the cloths of engine/README.md §16. Both passes read
+// (gather) instead of scattering updates: the forward one by the rows of L (lower_rows_, a
+// row-major copy, the diagonal last in each row), the backward one by its columns (Eigen's
+// compressed columns, the diagonal first), that is by the rows of Lᵀ. Agrees with Eigen's solve
+// to round-off (1e-16 on those cloths).
 void FastMassSpring::solve() {
-  const auto& L = llt_.matrixL().nestedExpression();
-  const int* start = L.outerIndexPtr();
-  const int* row = L.innerIndexPtr();
-  const double* value = L.valuePtr();
   const Eigen::Index nf = x_.cols();
   for (Eigen::Index r = 0; r < nf; ++r) z_.col(permutation_[r]) = rhs_.col(r);
-  for (Eigen::Index j = 0; j < nf; ++j) {  // L y = P b, forward by columns
-    const Eigen::Vector3d y = z_.col(j) / value[start[j]];
-    z_.col(j) = y;
-    for (int k = start[j] + 1; k < start[j + 1]; ++k) z_.col(row[k]) -= value[k] * y;
+  double* z = z_.data();
+  {  // L y = P b
+    const int* start = lower_rows_.outerIndexPtr();
+    const int* column = lower_rows_.innerIndexPtr();
+    const double* value = lower_rows_.valuePtr();
+    for (Eigen::Index j = 0; j < nf; ++j) {
+      const int diagonal = start[j + 1] - 1;
+      const Eigen::Vector3d sum = sparse_dot(column, value, start[j], diagonal, z);
+      for (int c = 0; c < 3; ++c) z[3 * j + c] = (z[3 * j + c] - sum[c]) / value[diagonal];
+    }
   }
-  for (Eigen::Index j = nf - 1; j >= 0; --j) {  // Lᵀ z = y, backward by rows of Lᵀ
-    Eigen::Vector3d y = z_.col(j);
-    for (int k = start[j] + 1; k < start[j + 1]; ++k) y -= value[k] * z_.col(row[k]);
-    z_.col(j) = y / value[start[j]];
+  {  // Lᵀ z = y
+    const auto& L = llt_.matrixL().nestedExpression();
+    const int* start = L.outerIndexPtr();
+    const int* row = L.innerIndexPtr();
+    const double* value = L.valuePtr();
+    for (Eigen::Index j = nf - 1; j >= 0; --j) {
+      const Eigen::Vector3d sum = sparse_dot(row, value, start[j] + 1, start[j + 1], z);
+      for (int c = 0; c < 3; ++c) z[3 * j + c] = (z[3 * j + c] - sum[c]) / value[start[j]];
+    }
   }
-  for (Eigen::Index r = 0; r < nf; ++r) x_.col(r) = z_.col(permutation_[r]);
+  for (Eigen::Index r = 0; r < nf; ++r) {
+    x_.col(r) = z_.col(permutation_[r]);
+    p_.col(free_[static_cast<std::size_t>(r)]) = x_.col(r);
+  }
+}
+
+// In three passes so that the middle one, the square roots and divisions that dominate, is
+// vectorised: gather each spring's x_j − x_i, then its pull factor, then scatter the pulls.
+// The pull h² k d_s with d_s = L0 (x_j − x_i)/|x_j − x_i| (Liu et al. 2013, §4.2) is
+// h² k L0/ℓ times x_j − x_i; a degenerate spring keeps d = x_j − x_i (factor h² k: it pulls
+// nothing, as spring_force takes its force as zero), one of zero rest length d = 0 (factor 0).
+void FastMassSpring::local_step() {
+  const Eigen::Index nf = b0_.cols();
+  rhs_.leftCols(nf) = b0_;
+  rhs_.col(nf).setZero();
+  const std::size_t m = from_.size();
+  const double* p = p_.data();
+  for (std::size_t t = 0; t < m; ++t) {
+    const double* a = p + from_[t];
+    const double* b = p + to_[t];
+    dx_[t] = b[0] - a[0];
+    dy_[t] = b[1] - a[1];
+    dz_[t] = b[2] - a[2];
+  }
+  for (std::size_t t = 0; t < m; ++t) {
+    const double length = std::sqrt(dx_[t] * dx_[t] + dy_[t] * dy_[t] + dz_[t] * dz_[t]);
+    const double L0 = rest_[t];
+    const double ratio = L0 / (length > 0.0 ? length : 1.0);
+    const bool direction = (length > 1e-12 * L0) & (length != 0.0);  // as spring_frame
+    const double along = L0 != 0.0 ? (direction ? ratio : 1.0) : 0.0;
+    pull_[t] = weight_[t] * along;
+  }
+  double* r = rhs_.data();
+  for (std::size_t t = 0; t < m; ++t) {
+    const double c = pull_[t];
+    const double px = c * dx_[t], py = c * dy_[t], pz = c * dz_[t];
+    double* ri = r + row_from_[t];
+    double* rj = r + row_to_[t];
+    ri[0] -= px;
+    ri[1] -= py;
+    ri[2] -= pz;
+    rj[0] += px;
+    rj[1] += py;
+    rj[2] += pz;
+  }
 }
 
 void FastMassSpring::step(Buffers& buf, const State& in, State& out, double h, int iterations,
@@ -120,16 +205,16 @@ void FastMassSpring::step(Buffers& buf, const State& in, State& out, double h, i
   if (!buf.has_start(dyn_)) dyn_.acceleration(in.x, in.v, buf.a);
 
   // Where the pinned particles are at t + h (a driven pin moves at its velocity; the world then
-  // sets it exactly), and F_explicit = F(x_n, v_n) − [elastic + implicit damping](x_n, v_n).
+  // sets it exactly), and F_explicit = F(x_n, v_n) less the springs and the drag, which are
+  // all in the minimization (their damping in D, isotropic: engine/README.md §3.11).
   end_ = in.x + h * in.v;
   for (int i = 0; i < n; ++i) force_.col(i) = model.mass[i] * buf.a.col(i);
   force_ += model.viscous_drag * in.v;
   for (const Spring& s : model.springs) {
     const forces::SpringFrame f = forces::spring_frame(in.x.col(s.i), in.x.col(s.j), s.rest_length);
-    const Eigen::Vector3d elastic = s.stiffness * (f.d - projected(f, s));  // on i
-    const Eigen::Vector3d isotropic = s.damping * (in.v.col(s.j) - in.v.col(s.i));
-    force_.col(s.i) -= elastic + isotropic;
-    force_.col(s.j) += elastic + isotropic;
+    const Eigen::Vector3d spring = forces::spring_force(f, in.v.col(s.i), in.v.col(s.j), s);
+    force_.col(s.i) -= spring;
+    force_.col(s.j) += spring;
   }
 
   // The constant part of the right-hand side: M (x_n + h v_n) + h² F_explicit + h D x_n and the
@@ -156,28 +241,23 @@ void FastMassSpring::step(Buffers& buf, const State& in, State& out, double h, i
     }
   }
 
-  // x⁰ = y, the inertial prediction with the explicit forces (Liu et al. 2013, §4.3).
+  // x⁰ = y, the inertial prediction with the explicit forces (Liu et al. 2013, §4.3); p_ holds
+  // it with the pinned particles at t + h. h² k and L0 are read here, once per step: a rest
+  // length may change between steps without changing the matrix.
+  p_ = end_;
   for (std::size_t r = 0; r < free_.size(); ++r) {
     const int i = free_[r];
     x_.col(static_cast<Eigen::Index>(r)) =
         in.x.col(i) + h * in.v.col(i) + h2 * force_.col(i) / model.mass[i];
+    p_.col(i) = x_.col(static_cast<Eigen::Index>(r));
   }
-  auto position = [&](int i) -> Eigen::Vector3d {
-    const int r = reduced_[static_cast<std::size_t>(i)];
-    return r >= 0 ? Eigen::Vector3d(x_.col(r)) : Eigen::Vector3d(end_.col(i));
-  };
+  for (std::size_t t = 0; t < model.springs.size(); ++t) {
+    weight_[t] = h2 * model.springs[t].stiffness;
+    rest_[t] = model.springs[t].rest_length;
+  }
   for (int k = 0; k < iterations; ++k) {
     // Local step: each spring's direction from the current iterate; global step: one solve.
-    rhs_ = b0_;
-    for (const Spring& s : model.springs) {
-      const Eigen::Vector3d pull =
-          h2 * s.stiffness *
-          projected(forces::spring_frame(position(s.i), position(s.j), s.rest_length), s);
-      const int ri = reduced_[static_cast<std::size_t>(s.i)];
-      const int rj = reduced_[static_cast<std::size_t>(s.j)];
-      if (ri >= 0) rhs_.col(ri) -= pull;
-      if (rj >= 0) rhs_.col(rj) += pull;
-    }
+    local_step();
     previous_ = x_;
     solve();
   }

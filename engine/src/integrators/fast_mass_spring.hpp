@@ -10,11 +10,11 @@
 // iteration converges monotonically to backward Euler's solution (engine/README.md §3.11).
 //
 // D = Σ_s c_s (isotropic stencil of s) + ν I holds the spring damping and the drag implicitly
-// (a constant matrix). A spring's damping acts only along it, so the isotropic part in excess,
-// c_s (I − u uᵀ)(v_j − v_i), is added back explicitly at the start state: along the spring the
-// damping is implicit, across it the two parts cancel to first order (engine/README.md §3.11).
-// Every other force (gravity, loads, inputs, wind, gravitation) is explicit, from the start
-// state: y = x_n + h v_n + h² M⁻¹ F_explicit(x_n, v_n).
+// (a constant matrix): a spring damps the whole relative velocity of its ends, c_s (v_j − v_i),
+// not only its component along the spring as the other integrators do. Taking the transverse
+// excess back explicitly is unstable once h c/m is large (engine/README.md §3.11). Every other
+// force (gravity, loads, inputs, wind, gravitation) is explicit, from the start state:
+// y = x_n + h v_n + h² M⁻¹ F_explicit(x_n, v_n).
 
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
@@ -46,8 +46,11 @@ class FastMassSpring {
  private:
   bool matrix_is_current(double h);
   void factor(double h);
-  // x_ = A⁻¹ rhs_ for the three coordinates in one pass over the factor (see the .cpp).
+  // x_ = A⁻¹ rhs_ for the three coordinates in one pass over the factor (see the .cpp); the
+  // free columns of p_ follow x_.
   void solve();
+  // rhs_ = b0_ + h² J d for the directions d of the springs at p_ (the local step).
+  void local_step();
 
   const Dynamics& dyn_;
   std::vector<int> reduced_;  // particle → index among free particles, −1 if pinned
@@ -60,10 +63,17 @@ class FastMassSpring {
   std::uint64_t generation_ = 0;
   bool factored_ = false;
   int factorizations_ = 0;
-  Eigen::VectorXi permutation_;                   // the factor's fill-reducing ordering P
+  Eigen::VectorXi permutation_;  // the factor's fill-reducing ordering P
+  Eigen::SparseMatrix<double, Eigen::RowMajor> lower_rows_;  // L by rows, for the forward pass
   Eigen::Matrix3Xd b0_, rhs_, x_, previous_, z_;  // reduced 3 × n_free (xyz interleaved)
-  Eigen::Matrix3Xd force_;                        // F_explicit, N, 3×N
-  Eigen::Matrix3Xd end_;                          // pinned particles' x at t + h, 3×N
+  // The local step's springs, laid out for its three passes (gather, vectorised directions,
+  // scatter): endpoints as offsets into p_'s data, their rows of rhs_ (a pinned end's row is
+  // the spare column n_free, never read), h² k and L0, and the scratch d and pull factor.
+  std::vector<int> from_, to_, row_from_, row_to_;
+  std::vector<double> weight_, rest_, dx_, dy_, dz_, pull_;
+  Eigen::Matrix3Xd p_;      // the iterate at every particle, 3×N
+  Eigen::Matrix3Xd force_;  // F_explicit, N, 3×N
+  Eigen::Matrix3Xd end_;    // pinned particles' x at t + h, 3×N
 };
 
 }  // namespace ressort
