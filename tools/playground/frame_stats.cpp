@@ -24,6 +24,13 @@ void FrameStats::add(double physics_s, double draw_s) {
   recent_draw_ += weight * (draw_s - recent_draw_);
 }
 
+void FrameStats::add_period(double frame_s) {
+  if (periods_.empty()) recent_period_ = frame_s;
+  periods_.push_back(frame_s);
+  recent_period_ += (1.0 / 30.0) * (frame_s - recent_period_);
+}
+
+double FrameStats::median_period() const { return median(periods_); }
 double FrameStats::median_physics() const { return median(physics_); }
 double FrameStats::median_draw() const { return median(draw_); }
 

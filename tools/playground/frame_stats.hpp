@@ -16,13 +16,21 @@ class FrameStats {
   /// robust to the first frames' shader compiles and to other processes on the machine.
   double median_physics() const;
   double median_draw() const;
+  /// Records the wall-clock time from one frame's start to the next's, s: where physics and
+  /// drawing overlap (the playground's frame loop) the frame rate is 1 / this, not 1 / their sum.
+  void add_period(double frame_s);
+  double median_period() const;  ///< NaN if no period was recorded
   /// Running averages over about the last 30 frames, s (the panel's read-out).
   double recent_physics() const { return recent_physics_; }
   double recent_draw() const { return recent_draw_; }
+  /// The recent frame period, s, or physics + drawing where no period is recorded.
+  double recent_period() const {
+    return periods_.empty() ? recent_physics_ + recent_draw_ : recent_period_;
+  }
 
  private:
-  std::vector<double> physics_, draw_;
-  double recent_physics_ = 0.0, recent_draw_ = 0.0;
+  std::vector<double> physics_, draw_, periods_;
+  double recent_physics_ = 0.0, recent_draw_ = 0.0, recent_period_ = 0.0;
 };
 
 /// Seconds since an arbitrary start, monotonic.

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 
+#include "background_step.hpp"
 #include "camera.hpp"
 #include "frame_stats.hpp"
 #include "headless_context.hpp"
@@ -48,16 +49,18 @@ int run_headless(const Options& options, Simulation& sim) {
   }
   const std::int64_t frames = recording ? recording->frames : options.frames.value_or(60);
   std::size_t next_line = 0;
+  // Frame n's physics runs on a second thread while frame n − 1 is drawn (BackgroundStep), as a
+  // game's frame loop does; the world is read before the step starts. A last drawing after the
+  // loop shows the state after every frame: what the screenshot and the sidecar hold.
+  const Eigen::Matrix4f view_projection = camera.view_projection(aspect);
+  auto draw = [&] {
+    renderer.render(view_projection, camera.eye(), options.width, options.height);
+    if (imgui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glFinish();  // the drawing time includes llvmpipe's rasterization, not just the submission
+  };
   for (std::int64_t frame = 0; frame < frames; ++frame) {
-    const double t0 = now_s();
-    if (recording) {
-      next_line = replay_frame(sim, *recording, next_line);
-    } else {
-      sim.frame(options.frame_dt);
-    }
-    const double t1 = now_s();
-    renderer.draw(sim.world(), camera.view_projection(aspect), camera.eye(), options.width,
-                  options.height, std::nullopt);
+    const double start = now_s();
+    renderer.capture(sim.world(), std::nullopt);
     if (imgui) {
       ImGui::GetIO().DeltaTime = static_cast<float>(options.frame_dt);
       ImGui_ImplOpenGL3_NewFrame();
@@ -65,11 +68,28 @@ int run_headless(const Options& options, Simulation& sim) {
       const PanelActions actions = draw_panel(sim, stats, renderer_name);
       (void)actions;  // nobody clicks in a headless run
       ImGui::Render();
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     }
-    glFinish();  // the drawing time includes llvmpipe's rasterization, not just the submission
-    stats.add(t1 - t0, now_s() - t1);
+    BackgroundStep physics([&] {
+      if (recording) {
+        next_line = replay_frame(sim, *recording, next_line);
+      } else {
+        sim.frame(options.frame_dt);
+      }
+    });
+    const double t1 = now_s();
+    draw();
+    const double drawing = now_s() - t1;
+    stats.add(physics.join(), drawing);
+    stats.add_period(now_s() - start);
   }
+  renderer.capture(sim.world(), std::nullopt);
+  if (imgui) {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    (void)draw_panel(sim, stats, renderer_name);
+    ImGui::Render();
+  }
+  draw();
 
   if (!options.screenshot.empty()) write_png(options.screenshot, context->read_pixels());
   if (!options.sidecar.empty()) {
@@ -83,11 +103,12 @@ int run_headless(const Options& options, Simulation& sim) {
   }
   const double physics_ms = 1e3 * stats.median_physics();
   const double draw_ms = 1e3 * stats.median_draw();
+  const double frame_ms = 1e3 * stats.median_period();
   std::printf(
       "ressort-playground: %d frames of %s (%d particles) at %dx%d on %s: median physics %.2f "
-      "ms, drawing %.2f ms per frame (%.1f fps)\n",
+      "ms, drawing %.2f ms, side by side %.2f ms per frame (%.1f fps)\n",
       static_cast<int>(frames), sim.scene().name.c_str(), sim.scene().model.size(), options.width,
-      options.height, renderer_name.c_str(), physics_ms, draw_ms, 1e3 / (physics_ms + draw_ms));
+      options.height, renderer_name.c_str(), physics_ms, draw_ms, frame_ms, 1e3 / frame_ms);
   if (recording && recording->finished) {
     if (hash != recording->hash) {
       std::printf(

@@ -96,8 +96,9 @@ PanelActions draw_panel(Simulation& sim, const FrameStats& stats, const std::str
 
   const double physics_ms = 1e3 * stats.recent_physics();
   const double draw_ms = 1e3 * stats.recent_draw();
+  const double period_ms = 1e3 * stats.recent_period();
   ImGui::Text("physics %.2f ms, drawing %.2f ms (%.0f fps)", physics_ms, draw_ms,
-              physics_ms + draw_ms > 0.0 ? 1e3 / (physics_ms + draw_ms) : 0.0);
+              period_ms > 0.0 ? 1e3 / period_ms : 0.0);
   ImGui::TextDisabled("%s", renderer.c_str());
 
   if (ImGui::CollapsingHeader("guard events", ImGuiTreeNodeFlags_DefaultOpen)) {

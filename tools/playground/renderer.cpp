@@ -164,6 +164,7 @@ void Renderer::sync_bodies(const World& world) {
   for (Buffers& b : body_buffers_) release(b);
   body_buffers_.clear();
   positions_.clear();
+  normals_.clear();
   bodies_ = bodies;
   for (BodyId body : bodies_) {
     Buffers b;
@@ -190,13 +191,57 @@ void Renderer::sync_bodies(const World& world) {
     b.index_count = static_cast<int>(indices.size());
     body_buffers_.push_back(b);
     positions_.emplace_back(static_cast<std::size_t>(3 * b.vertices));
+    normals_.emplace_back(b.network ? 0 : static_cast<std::size_t>(3 * b.vertices));
   }
 }
 
 void Renderer::draw(const World& world, const Eigen::Matrix4f& view_projection,
                     const Eigen::Vector3d& eye, int width, int height,
                     const std::optional<Eigen::Vector3d>& grab_target) {
+  capture(world, grab_target);
+  render(view_projection, eye, width, height);
+}
+
+void Renderer::capture(const World& world, const std::optional<Eigen::Vector3d>& grab_target) {
   sync_bodies(world);
+  time_ = world.time();
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    std::vector<float>& positions = positions_[k];
+    if (body_buffers_[k].network) {
+      const Eigen::Matrix3Xd& x = world.state(bodies_[k]).x;
+      for (Eigen::Index i = 0; i < x.cols(); ++i) {
+        for (int c = 0; c < 3; ++c) {
+          positions[static_cast<std::size_t>(3 * i + c)] = static_cast<float>(x(c, i));
+        }
+      }
+      continue;
+    }
+    // Interpolated between the last two steps (engine/README.md §12), so a frame that is not a
+    // whole number of steps does not judder.
+    world.surface_positions(bodies_[k], positions, true);
+    world.surface_normals(bodies_[k], normals_[k], true);
+  }
+  // The grab spring: a line from the grabbed surface point to the mouse's target.
+  grab_line_.clear();
+  if (const std::optional<SurfaceHit> hit = world.grabbed(); hit && grab_target) {
+    const auto it = std::find(bodies_.begin(), bodies_.end(), hit->body);
+    if (it != bodies_.end()) {
+      const std::vector<float>& p = positions_[static_cast<std::size_t>(it - bodies_.begin())];
+      const auto& tri = world.triangles(hit->body)[static_cast<std::size_t>(hit->triangle)];
+      Eigen::Vector3d point = Eigen::Vector3d::Zero();
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t v = 3 * static_cast<std::size_t>(tri[static_cast<std::size_t>(c)]);
+        point += hit->barycentric[c] * Eigen::Vector3d(p[v], p[v + 1], p[v + 2]);
+      }
+      grab_line_ = {static_cast<float>(point.x()),        static_cast<float>(point.y()),
+                    static_cast<float>(point.z()),        static_cast<float>(grab_target->x()),
+                    static_cast<float>(grab_target->y()), static_cast<float>(grab_target->z())};
+    }
+  }
+}
+
+void Renderer::render(const Eigen::Matrix4f& view_projection, const Eigen::Vector3d& eye, int width,
+                      int height) {
   glViewport(0, 0, width, height);
   glClearColor(background_rgb[0], background_rgb[1], background_rgb[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -212,22 +257,20 @@ void Renderer::draw(const World& world, const Eigen::Matrix4f& view_projection,
   // Colliders: grey, checkered every 0.25 m so a floor shows depth and motion over it.
   glUniform1i(u_two_sided_, 0);
   glUniform1f(u_checker_, 0.25f);
-  const double t = world.time();
   for (std::size_t k = 0; k < colliders_.size(); ++k) {
     const ColliderBuffers& c = colliders_[k];
     const std::array<float, 3> grey = {0.55f, 0.57f, 0.6f};
     const std::array<float, 3>& rgb = k < collider_colours_.size() ? collider_colours_[k] : grey;
     glUniform3f(u_front_, rgb[0], rgb[1], rgb[2]);
     const Eigen::Vector3d offset =
-        k < collider_offsets_.size() ? collider_offsets_[k] : Eigen::Vector3d(c.velocity * t);
+        k < collider_offsets_.size() ? collider_offsets_[k] : Eigen::Vector3d(c.velocity * time_);
     glUniform3f(u_offset_, static_cast<float>(offset.x()), static_cast<float>(offset.y()),
                 static_cast<float>(offset.z()));
     glBindVertexArray(c.buffers.vao);
     glDrawArrays(GL_TRIANGLES, 0, c.buffers.vertices);
   }
 
-  // Bodies: interpolated between the last two steps (engine/README.md §12), so a frame that is
-  // not a whole number of steps does not judder.
+  // Bodies, as captured.
   glUniform3f(u_offset_, 0.0f, 0.0f, 0.0f);
   glUniform1i(u_two_sided_, 1);
   glUniform1f(u_checker_, 0.0f);
@@ -237,17 +280,9 @@ void Renderer::draw(const World& world, const Eigen::Matrix4f& view_projection,
     glUniform3f(u_front_, tint.front[0], tint.front[1], tint.front[2]);
     glUniform3f(u_back_, tint.back[0], tint.back[1], tint.back[2]);
     const Buffers& b = body_buffers_[k];
-    std::vector<float>& positions = positions_[k];
-    normals_.resize(positions.size());
     glBindVertexArray(b.vao);
+    upload(b.positions, positions_[k], GL_STREAM_DRAW);
     if (b.network) {
-      const Eigen::Matrix3Xd& x = world.state(bodies_[k]).x;
-      for (Eigen::Index i = 0; i < x.cols(); ++i) {
-        for (int c = 0; c < 3; ++c) {
-          positions[static_cast<std::size_t>(3 * i + c)] = static_cast<float>(x(c, i));
-        }
-      }
-      upload(b.positions, positions, GL_STREAM_DRAW);
       glUniform1i(u_flat_, 1);
       glUniform3f(u_front_, 0.8f, 0.82f, 0.86f);
       glDrawElements(GL_LINES, b.index_count, GL_UNSIGNED_INT, nullptr);
@@ -256,31 +291,11 @@ void Renderer::draw(const World& world, const Eigen::Matrix4f& view_projection,
       glUniform1i(u_flat_, 0);
       continue;
     }
-    world.surface_positions(bodies_[k], positions, true);
-    world.surface_normals(bodies_[k], normals_, true);
-    upload(b.positions, positions, GL_STREAM_DRAW);
-    upload(b.normals, normals_, GL_STREAM_DRAW);
+    upload(b.normals, normals_[k], GL_STREAM_DRAW);
     glDrawElements(GL_TRIANGLES, b.index_count, GL_UNSIGNED_INT, nullptr);
   }
 
-  // The grab spring: a white line from the grabbed surface point to the mouse's target.
-  if (const std::optional<SurfaceHit> hit = world.grabbed(); hit && grab_target) {
-    const auto it = std::find(bodies_.begin(), bodies_.end(), hit->body);
-    if (it != bodies_.end()) {
-      const std::vector<float>& p = positions_[static_cast<std::size_t>(it - bodies_.begin())];
-      const auto& tri = world.triangles(hit->body)[static_cast<std::size_t>(hit->triangle)];
-      Eigen::Vector3d point = Eigen::Vector3d::Zero();
-      for (int c = 0; c < 3; ++c) {
-        const std::size_t v = 3 * static_cast<std::size_t>(tri[static_cast<std::size_t>(c)]);
-        point += hit->barycentric[c] * Eigen::Vector3d(p[v], p[v + 1], p[v + 2]);
-      }
-      const std::vector<float> line = {
-          static_cast<float>(point.x()),        static_cast<float>(point.y()),
-          static_cast<float>(point.z()),        static_cast<float>(grab_target->x()),
-          static_cast<float>(grab_target->y()), static_cast<float>(grab_target->z())};
-      draw_lines(line);
-    }
-  }
+  if (!grab_line_.empty()) draw_lines(grab_line_);
   if (!overlay_.empty()) {
     std::vector<float> lines;
     for (const Eigen::Vector3d& p : overlay_) {

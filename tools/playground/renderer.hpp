@@ -58,9 +58,16 @@ class Renderer {
   void set_overlay_lines(std::vector<Eigen::Vector3d> ends) { overlay_ = std::move(ends); }
 
   /// Draws the world into the current framebuffer's w × h viewport. `grab_target`: where the
-  /// mouse spring pulls (m), drawn as a line to the grabbed point.
+  /// mouse spring pulls (m), drawn as a line to the grabbed point. capture() then render().
   void draw(const World& world, const Eigen::Matrix4f& view_projection, const Eigen::Vector3d& eye,
             int width, int height, const std::optional<Eigen::Vector3d>& grab_target);
+  /// The two halves of draw(), so that a program can step the world on another thread while
+  /// the frame before is drawn (tools/playground/README.md, "Frame loop"): capture() reads
+  /// everything a frame shows from the world (surfaces, the time for moving colliders, the
+  /// grab), render() draws it with OpenGL and reads no world.
+  void capture(const World& world, const std::optional<Eigen::Vector3d>& grab_target);
+  void render(const Eigen::Matrix4f& view_projection, const Eigen::Vector3d& eye, int width,
+              int height);
 
   /// The surface vertex positions (m, 3 floats each; a body without a surface: its particles)
   /// drawn by the last draw(), body by body in world.bodies() order: what a screenshot shows.
@@ -92,8 +99,11 @@ class Renderer {
   std::vector<Tint> body_tints_;
   std::vector<std::array<float, 3>> collider_colours_;
   std::vector<Eigen::Vector3d> overlay_;
-  std::vector<std::vector<float>> positions_;
-  std::vector<float> normals_;
+  // What capture() read: per body its surface positions and normals (m, unit; 3 floats each),
+  // the world's time (s), the grab line's two ends (m; empty without a grab).
+  std::vector<std::vector<float>> positions_, normals_;
+  double time_ = 0.0;
+  std::vector<float> grab_line_;
 };
 
 }  // namespace ressort::playground

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 
+#include "background_step.hpp"
 #include "camera.hpp"
 #include "frame_stats.hpp"
 #include "imgui_window.hpp"
@@ -125,7 +126,7 @@ int run_window(const Options& options, Simulation& sim) {
     Mouse mouse;
     FrameStats stats;
     bool show_panel = true, show_help = false;
-    double last = now_s();
+    double last = now_s(), previous_start = last;
     for (std::int64_t frame = 0; !glfwWindowShouldClose(window); ++frame) {
       if (options.frames && frame >= *options.frames) break;
       app->begin_frame();
@@ -153,26 +154,34 @@ int run_window(const Options& options, Simulation& sim) {
       mouse.update(window, sim, camera);
 
       // A frame advances the world by the wall-clock time since the last one (at most 0.1 s: a
-      // stall, e.g. dragging the window, does not make the world jump).
+      // stall, e.g. dragging the window, does not make the world jump). Its physics runs on a
+      // second thread while the state before it is drawn (BackgroundStep): a frame of display
+      // latency, as in a game's loop, for max(physics, drawing) per frame instead of the sum.
       const double now = now_s();
       const double frame_dt = std::min(now - last, 0.1);
       last = now;
-      const double t0 = now_s();
-      if (step) {
-        sim.single_step();
-      } else {
-        sim.frame(frame_dt);
-      }
-      const double t1 = now_s();
       int width = 0, height = 0;
       glfwGetFramebufferSize(window, &width, &height);
-      if (width > 0 && height > 0) {
-        renderer.draw(sim.world(), camera.view_projection(static_cast<double>(width) / height),
-                      camera.eye(), width, height, mouse.grab_target());
+      const bool visible = width > 0 && height > 0;
+      if (visible) renderer.capture(sim.world(), mouse.grab_target());
+      BackgroundStep physics([&] {
+        if (step) {
+          sim.single_step();
+        } else {
+          sim.frame(frame_dt);
+        }
+      });
+      const double t1 = now_s();
+      if (visible) {
+        renderer.render(camera.view_projection(static_cast<double>(width) / height), camera.eye(),
+                        width, height);
       }
       app->render_imgui();
       // Drawing time without the swap: the swap waits for the display's refresh.
-      stats.add(t1 - t0, now_s() - t1);
+      const double drawing = now_s() - t1;
+      stats.add(physics.join(), drawing);
+      stats.add_period(now - previous_start);
+      previous_start = now;
       app->swap();
     }
   }
