@@ -1,7 +1,7 @@
 #pragma once
 // One frame's physics on a second thread while the main thread draws the frame before: on two
 // cores a frame then costs about max(physics, drawing) instead of their sum
-// (tools/playground/README.md, "Frame loop"). The world must not be read by anyone else until
+// (README.md, "Playground": frame loop). The world must not be read by anyone else until
 // join(): the caller captures what it draws before starting the step.
 
 #include <exception>

@@ -62,7 +62,7 @@ class Renderer {
   void draw(const World& world, const Eigen::Matrix4f& view_projection, const Eigen::Vector3d& eye,
             int width, int height, const std::optional<Eigen::Vector3d>& grab_target);
   /// The two halves of draw(), so that a program can step the world on another thread while
-  /// the frame before is drawn (tools/playground/README.md, "Frame loop"): capture() reads
+  /// the frame before is drawn (README.md, "Playground": frame loop): capture() reads
   /// everything a frame shows from the world (surfaces, the time for moving colliders, the
   /// grab), render() draws it with OpenGL and reads no world.
   void capture(const World& world, const std::optional<Eigen::Vector3d>& grab_target);
