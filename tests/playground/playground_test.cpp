@@ -281,6 +281,40 @@ TEST_F(PlaygroundHeadless, ReplayedDragEndsInTheRecordedState) {
       << second.output;
 }
 
+// The window mode, run for 40 frames on a virtual X display (xvfb-run, from tools/setup) with
+// its inputs recorded: the frame loop that overlaps physics and drawing (README.md,
+// "Playground") ends, and the headless replay of what it recorded — the wall-clock frame times
+// included — ends in the same state bit for bit.
+TEST_F(PlaygroundHeadless, AWindowRunReplaysHeadlessToTheSameState) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "xvfb-run is not installed (tools/setup installs it)";
+  const fs::path recording = dir_ / "window.txt";
+  const std::string scene = std::string(RESSORT_SCENES_DIR) + "/hanging_cloth.json";
+  const fs::path log = dir_ / "window_output.txt";
+  const std::string command =
+      "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RESSORT_PLAYGROUND) + " " + scene +
+      " --frames 40 --record " + recording.string() + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream window_log(log);
+  std::stringstream window_output;
+  window_output << window_log.rdbuf();
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << window_output.str();
+  std::ifstream in(recording);
+  std::string line, last;
+  int frames = 0;
+  while (std::getline(in, line)) {
+    frames += line.rfind("frame ", 0) == 0;
+    last = line;
+  }
+  EXPECT_EQ(frames, 40);
+  ASSERT_EQ(last.rfind("end 40 ", 0), 0u) << last;
+  const RunResult replay =
+      run_playground(scene + " --headless --replay " + recording.string(), dir_);
+  ASSERT_EQ(replay.exit_code, 0) << replay.output;
+  EXPECT_NE(replay.output.find("ends in the recorded state " + last.substr(7)), std::string::npos)
+      << replay.output;
+}
+
 TEST_F(PlaygroundHeadless, BadInputIsOneLineAndExitTwo) {
   const RunResult missing =
       run_playground((dir_ / "no_such_scene.json").string() + " --headless", dir_);
