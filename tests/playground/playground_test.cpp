@@ -291,9 +291,13 @@ TEST_F(PlaygroundHeadless, AWindowRunReplaysHeadlessToTheSameState) {
   const fs::path recording = dir_ / "window.txt";
   const std::string scene = std::string(RESSORT_SCENES_DIR) + "/hanging_cloth.json";
   const fs::path log = dir_ / "window_output.txt";
+  // Under the asan preset, leak checking is off for this run only: the X11/GLX driver stack
+  // leaks from a module it unloads before exit, which no suppression can name (the headless
+  // tests above still check our code for leaks; every other sanitizer check stays on).
   const std::string command =
-      "xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(RESSORT_PLAYGROUND) + " " + scene +
-      " --frames 40 --record " + recording.string() + " > " + log.string() + " 2>&1";
+      "ASAN_OPTIONS=detect_leaks=0 xvfb-run -a -s '-screen 0 1024x768x24' " +
+      std::string(RESSORT_PLAYGROUND) + " " + scene + " --frames 40 --record " +
+      recording.string() + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
   std::ifstream window_log(log);
   std::stringstream window_output;
