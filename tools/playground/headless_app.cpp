@@ -53,6 +53,17 @@ int run_headless(const Options& options, Simulation& sim) {
   // game's frame loop does; the world is read before the step starts. A last drawing after the
   // loop shows the state after every frame: what the screenshot and the sidecar hold.
   const Eigen::Matrix4f view_projection = camera.view_projection(aspect);
+  // What a frame shows, read from the world (and the panel, which reads the simulation) while
+  // no step runs.
+  auto capture = [&] {
+    renderer.capture(sim.world(), std::nullopt);
+    if (!imgui) return;
+    ImGui::GetIO().DeltaTime = static_cast<float>(options.frame_dt);
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    (void)draw_panel(sim, stats, renderer_name);  // nobody clicks in a headless run
+    ImGui::Render();
+  };
   auto draw = [&] {
     renderer.render(view_projection, camera.eye(), options.width, options.height);
     if (imgui) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -60,15 +71,7 @@ int run_headless(const Options& options, Simulation& sim) {
   };
   for (std::int64_t frame = 0; frame < frames; ++frame) {
     const double start = now_s();
-    renderer.capture(sim.world(), std::nullopt);
-    if (imgui) {
-      ImGui::GetIO().DeltaTime = static_cast<float>(options.frame_dt);
-      ImGui_ImplOpenGL3_NewFrame();
-      ImGui::NewFrame();
-      const PanelActions actions = draw_panel(sim, stats, renderer_name);
-      (void)actions;  // nobody clicks in a headless run
-      ImGui::Render();
-    }
+    capture();
     BackgroundStep physics([&] {
       if (recording) {
         next_line = replay_frame(sim, *recording, next_line);
@@ -82,13 +85,7 @@ int run_headless(const Options& options, Simulation& sim) {
     stats.add(physics.join(), drawing);
     stats.add_period(now_s() - start);
   }
-  renderer.capture(sim.world(), std::nullopt);
-  if (imgui) {
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui::NewFrame();
-    (void)draw_panel(sim, stats, renderer_name);
-    ImGui::Render();
-  }
+  capture();
   draw();
 
   if (!options.screenshot.empty()) write_png(options.screenshot, context->read_pixels());

@@ -126,7 +126,7 @@ int run_window(const Options& options, Simulation& sim) {
     Mouse mouse;
     FrameStats stats;
     bool show_panel = true, show_help = false;
-    double last = now_s(), previous_start = last;
+    double last = now_s();
     for (std::int64_t frame = 0; !glfwWindowShouldClose(window); ++frame) {
       if (options.frames && frame >= *options.frames) break;
       app->begin_frame();
@@ -158,7 +158,8 @@ int run_window(const Options& options, Simulation& sim) {
       // second thread while the state before it is drawn (BackgroundStep): a frame of display
       // latency, as in a game's loop, for max(physics, drawing) per frame instead of the sum.
       const double now = now_s();
-      const double frame_dt = std::min(now - last, 0.1);
+      const double period = now - last;  // since the last frame started
+      const double frame_dt = std::min(period, 0.1);
       last = now;
       int width = 0, height = 0;
       glfwGetFramebufferSize(window, &width, &height);
@@ -180,8 +181,7 @@ int run_window(const Options& options, Simulation& sim) {
       // Drawing time without the swap: the swap waits for the display's refresh.
       const double drawing = now_s() - t1;
       stats.add(physics.join(), drawing);
-      stats.add_period(now - previous_start);
-      previous_start = now;
+      stats.add_period(period);
       app->swap();
     }
   }
