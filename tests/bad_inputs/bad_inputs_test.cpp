@@ -199,6 +199,34 @@ TEST_F(BadInput, LatticeBeyondTheMemoryLimitIsRefusedWithTheAmount) {
   EXPECT_TRUE(work_is_empty());
 }
 
+// An allocation that fails once the memory-limit check has passed (the limit raised past what
+// the machine gives: here an address-space limit set by ulimit -v) is reported as out of memory
+// wherever it happens: a std::vector's (the new handler) or Eigen's (a std::bad_alloc thrown
+// through the commands' own handlers, which used to call it "cannot read it"). The limits
+// sweep where the 64-cell lattice of jelly_cube.obj (about 700 MB) runs out, so the failing
+// allocation falls in different places; each run ends in the message or in success.
+TEST_F(BadInput, AnAllocationFailureIsReportedAsOutOfMemory) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of address space: ulimit -v stops it";
+#else
+  const std::string mesh = (bad_inputs / "../../meshes/models/jelly_cube.obj").string();
+  int failures = 0;
+  for (const int megabytes : {150, 300, 450, 600}) {
+    const Result r =
+        shell("ulimit -v " + std::to_string(megabytes * 1024) + "; RESSORT_MEMORY_LIMIT=64G " +
+              quote(cli.string()) + " info " + quote(mesh) + " --body jelly --resolution 64");
+    if (r.exit_code == 0) continue;
+    ++failures;
+    EXPECT_EQ(r.exit_code, 1) << megabytes << " MB: " << r.err;
+    EXPECT_EQ(r.err,
+              "ressort: error: out of memory (the input needs more memory than this machine can "
+              "give: use a smaller mesh, lattice or scene)\n")
+        << megabytes << " MB";
+  }
+  EXPECT_GT(failures, 0) << "no limit was low enough to make an allocation fail";
+#endif
+}
+
 TEST_F(BadInput, SceneWithA100KilobyteKeyIsQuotedInPart) {
   const std::string key(100000, 'k');
   const fs::path scene = write(logs(), "key.json", cat({"{\"", key, "\": 1}\n"}));

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
+#include <new>
 #include <optional>
 
 #include "command_error.hpp"
@@ -110,6 +111,8 @@ int compare_command(const CompareOptions& options) {
   compare::ReportFiles files;
   try {
     files = write_report_set(result, out);
+  } catch (const std::bad_alloc&) {
+    throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
     return error(exit_io_error,
                  fmt::format("cannot write the outputs in {}: {}", out.string(), e.what()));

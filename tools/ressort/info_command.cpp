@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <numeric>
 #include <optional>
 #include <string>
@@ -479,6 +480,8 @@ int info_command(const InfoOptions& options) {
   } catch (const scene::SceneError& e) {
     std::cerr << "ressort: error: " << e.what() << '\n';
     return exit_bad_input;
+  } catch (const std::bad_alloc&) {
+    throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
     // Anything else (memory, the file system) is still one line about the file, not a crash.
     std::cerr << "ressort: error: " << std::filesystem::path(options.file).filename().string()

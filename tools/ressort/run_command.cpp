@@ -11,6 +11,7 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <new>
 #include <optional>
 #include <vector>
 
@@ -490,6 +491,8 @@ Prepared prepare(const RunOptions& options) {
   }
   try {
     p.world.emplace(scene::make_world(p.scene, scene.settings));
+  } catch (const std::bad_alloc&) {
+    throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
     // The loader validates what the engine needs; this is a second line of defence.
     p.error =
@@ -545,6 +548,8 @@ int execute(const RunOptions& options, Prepared& p, std::optional<Checkpointing>
         result.interrupted != 0 ? "interrupted " + result.interruption : "complete";
     if (frames_set) frames_set->commit(status);
     csv_set->commit(status);
+  } catch (const std::bad_alloc&) {
+    throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
     std::string cause = e.what();
     for (const std::optional<OutputSet>* set : {&csv_set, &frames_set})

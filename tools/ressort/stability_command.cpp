@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <optional>
 #include <stdexcept>
 
@@ -70,6 +71,8 @@ std::vector<std::filesystem::path> write_plots(const OutputSet& set, const std::
                              compare::stability_label(rows[k].finding)));
     }
     file.commit();
+  } catch (const std::bad_alloc&) {
+    throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
     warning = fmt::format("plots skipped: cannot write {}: {}", data.string(), e.what());
     fs::remove(data.string() + ".partial", ec);
@@ -128,6 +131,8 @@ int stability_command(const StabilityOptions& options) {
     scene = scene::load_scene(options.scene, options.sets);
     scene->settings.threads = engine_threads(options.threads);
     integrators = parse_integrator_list(options.integrators);
+  } catch (const std::bad_alloc&) {
+    throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
     std::cerr << "ressort: error: " << e.what() << '\n';
     return exit_bad_input;
@@ -198,6 +203,8 @@ int stability_command(const StabilityOptions& options) {
     csv.commit();
     plots = write_plots(set, scene->name, omega.power_iteration, rows);
     set.commit(interrupted == 0 ? "complete" : "interrupted " + interruption);
+  } catch (const std::bad_alloc&) {
+    throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
     std::cerr << "ressort: error: cannot write " << out.string() << ": " << e.what() << '\n';
     return exit_io_error;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <new>
 #include <optional>
 #include <thread>
 
@@ -134,6 +135,8 @@ int merge(const SweepCommandOptions& options) {
              sweep.points.size());
   try {
     print_outputs(write_sweep_set(sweep, provenance, out, "sweep --merge"));
+  } catch (const std::bad_alloc&) {
+    throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
     return error(exit_io_error,
                  fmt::format("cannot write the outputs in {}: {}", out.string(), e.what()));
@@ -324,6 +327,8 @@ int sweep_command(const SweepCommandOptions& options) {
   fmt::print("reference: {}\n", sweep.reference.description);
   try {
     print_outputs(write_sweep_set(sweep, provenance, *out, "sweep"));
+  } catch (const std::bad_alloc&) {
+    throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
     return error(exit_io_error,
                  fmt::format("cannot write the outputs in {}: {}", out->string(), e.what()));

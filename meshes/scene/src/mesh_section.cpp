@@ -1,9 +1,11 @@
 #include "mesh_section.hpp"
 
+#include <cmath>
 #include <exception>
 #include <memory>
 #include <new>
 #include <string>
+#include <string_view>
 
 #include "ressort/meshes/load_network.hpp"
 #include "ressort/meshes/mesh_error.hpp"
@@ -155,7 +157,14 @@ MeshBody read_mesh(const JsonNode& body, const JsonNode& mesh,
     p.rotation_deg = r->vector3("angles [rx, ry, rz] in degrees about x, then y, then z");
   }
   if (const auto t = mesh.optional_member("translation")) {
-    p.translation = t->vector3("translation [x, y, z] in m");
+    constexpr std::string_view fix = "translation [x, y, z] in m, each within ±1e6 m";
+    p.translation = t->vector3(fix);
+    // The loader refuses placed coordinates beyond 1e6 m (meshes/README.md, "Bad files"); a
+    // translation beyond that alone is this key's fault, not the file's or its units'.
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (std::abs(p.translation[static_cast<Eigen::Index>(k)]) > 1e6)
+        t->element(k).fail("beyond 1e6 m, where no mesh may be placed", fix);
+    }
   }
   if (const auto pins = mesh.optional_member("pins")) o.pins = read_pins(*pins);
 
