@@ -65,6 +65,13 @@ class ResumeCommand : public RunCommand {
   /// stops itself there and kills it with SIGKILL. False (with its exit code in `why`) if it
   /// ended on its own instead.
   bool kill_at_step(std::vector<std::string> args, long step, std::string& why) const {
+    const int status = signal_at_step(std::move(args), step, SIGKILL, why);
+    return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+  }
+
+  /// The same with `signal`, the process then continued so that it can handle it: its wait
+  /// status (−1, with the reason in `why`, if it ended on its own before the step).
+  int signal_at_step(std::vector<std::string> args, long step, int signal, std::string& why) const {
     args.insert(args.begin(), cli.string());
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
@@ -85,11 +92,13 @@ class ResumeCommand : public RunCommand {
     ::waitpid(pid, &status, WUNTRACED);
     if (!WIFSTOPPED(status)) {
       why = "it ended with status " + std::to_string(status) + ": " + read_text(log);
-      return false;
+      return -1;
     }
-    ::kill(pid, SIGKILL);
+    ::kill(pid, signal);
+    ::kill(pid, SIGCONT);
     ::waitpid(pid, &status, 0);
-    return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
+    why = read_text(log);
+    return status;
   }
 
   /// The staging directories beside work()/`dir` holding a checkpoint.
@@ -143,6 +152,45 @@ TEST_F(ResumeCommand, EveryIntegratorKilledBetweenCheckpointsResumesToTheSameByt
     EXPECT_TRUE(checkpoints(resumed).empty());  // the finished set holds no checkpoint
     EXPECT_FALSE(fs::exists(work() / resumed / ".ressort-checkpoint"));
     expect_same_outputs(full, resumed);
+  }
+}
+
+// A cluster ends a job at its time limit with SIGTERM: the run stops after the current frame,
+// puts its interrupted set in place with a checkpoint of that moment, and `ressort resume`
+// continues it to the bytes of an uninterrupted run. Störmer–Verlet carries a history, the
+// others restart from (x, v) alone.
+TEST_F(ResumeCommand, ARunStoppedBySigtermOrSigintKeepsACheckpointAndResumesToTheSameBytes) {
+  for (const auto& [integrator, signal] :
+       {std::pair<std::string, int>{"semi-implicit-euler", SIGTERM}, {"stormer-verlet", SIGINT}}) {
+    SCOPED_TRACE(integrator);
+    const std::string full = "full_" + integrator, stopped = "stopped_" + integrator;
+    const Result r = run(quote(scene_.string()) + " --integrator " + integrator + " --out " + full);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::string log;
+    const int status = signal_at_step({"run", scene_.string(), "--integrator", integrator, "--out",
+                                       stopped, "--checkpoint-every", "0.1"},
+                                      250, signal, log);
+    ASSERT_TRUE(WIFEXITED(status)) << status << ": " << log;
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal);
+    // Stopped at the frame after step 250 (frames every 20 steps): frame 13, t = 0.26 s.
+    const std::string name = signal == SIGTERM ? "SIGTERM" : "SIGINT";
+    EXPECT_NE(
+        log.find("ressort: interrupted by " + name +
+                 " at frame 13 (t = 0.26 s): wrote "
+                 "complete outputs up to that frame in " +
+                 stopped + ", with a checkpoint: `ressort resume " + stopped + "` continues it"),
+        std::string::npos)
+        << log;
+    // The interrupted set is in place, complete to its frame, with its checkpoint.
+    EXPECT_EQ(read_lines(work() / stopped / "trajectory.csv").size(), 1u + 14u * 10u);
+    EXPECT_TRUE(fs::exists(work() / stopped / ".ressort-checkpoint"));
+    EXPECT_TRUE(checkpoints(stopped).empty());
+    const Result again = ressort("resume " + stopped);
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_FALSE(fs::exists(work() / stopped / ".ressort-checkpoint"));
+    expect_same_outputs(full, stopped);
+    const Result twice = ressort("resume " + stopped);
+    EXPECT_EQ(twice.exit_code, 2);  // the finished set has nothing left to resume
   }
 }
 
@@ -222,6 +270,31 @@ TEST_F(ResumeCommand, BadCheckpointsAreRefusedWithOneLineNamingTheFile) {
   const Result r = ressort("resume x");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_same_outputs("full", "x");
+}
+
+// The checkpoint's hash covers the mesh files a scene names, not only the scene: a resumed run
+// of a changed mesh would continue another network's trajectory.
+TEST_F(ResumeCommand, AChangedMeshFileIsRefused) {
+  const fs::path mesh = work() / "cloth.obj";
+  fs::copy_file(scenes_dir / "../../meshes/models/cloth_quad_16x16.obj", mesh);
+  const fs::path scene = work() / "cloth.json";
+  std::ofstream(scene) << R"({"integrator": "semi-implicit-euler", "dt": 0.001, "duration": 0.2,
+    "frame_rate": 50, "mesh": {"file": "cloth.obj", "mass": {"total": 1},
+    "springs": {"structural": {"stiffness": 100}}, "pins": {"indices": [0]}},
+    "forces": {"gravity": {"acceleration": [0, -9.81, 0]}}})";
+  std::string why;
+  ASSERT_TRUE(
+      kill_at_step({"run", scene.string(), "--out", "x", "--checkpoint-every", "0.05"}, 120, why))
+      << why;
+  const std::string original = bytes_of(mesh);
+  std::ofstream(mesh, std::ios::app) << "# edited\n";
+  const Result r = ressort("resume x");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("or a mesh file it names changed since the run started"), std::string::npos)
+      << r.err;
+  std::ofstream(mesh, std::ios::binary | std::ios::trunc) << original;
+  const Result again = ressort("resume x");
+  EXPECT_EQ(again.exit_code, 0) << again.err;
 }
 
 TEST_F(ResumeCommand, BadOptionsAndNothingToResumeAreBadInput) {

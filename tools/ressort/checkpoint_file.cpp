@@ -308,11 +308,16 @@ RunCheckpoint read_checkpoint(const std::filesystem::path& path) {
   return parse(body);
 }
 
-std::uint64_t file_hash(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(fmt::format("cannot read {}", path.string()));
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return fnv1a(bytes);
+std::uint64_t inputs_hash(const std::vector<std::filesystem::path>& files) {
+  std::string hashes;  // each file's hash, 8 bytes, in order: a change to any one changes it
+  for (const std::filesystem::path& path : files) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error(fmt::format("cannot read {}", path.string()));
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::uint64_t h = fnv1a(bytes);
+    hashes.append(reinterpret_cast<const char*>(&h), sizeof h);
+  }
+  return fnv1a(hashes);
 }
 
 }  // namespace ressort::cli

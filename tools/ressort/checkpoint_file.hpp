@@ -30,8 +30,8 @@ struct RunProgress {
 
 /// Everything `ressort resume` needs to continue a run as if it had never stopped.
 struct RunCheckpoint {
-  std::string scene;                   ///< the scene file, absolute path
-  std::uint64_t scene_hash = 0;        ///< FNV-1a of its bytes when the run started
+  std::string scene;             ///< the scene file, absolute path
+  std::uint64_t scene_hash = 0;  ///< inputs_hash() of the scene and its meshes when it started
   std::vector<std::string> overrides;  ///< run_overrides() of the run (--set and the sugar)
   int threads = 0;                     ///< --threads as given (0: all)
   bool until_equilibrium = false;      ///< --until-equilibrium
@@ -57,7 +57,8 @@ void write_checkpoint(const std::filesystem::path& path, const RunCheckpoint& ch
 /// corrupted, or is of another format version.
 RunCheckpoint read_checkpoint(const std::filesystem::path& path);
 
-/// FNV-1a (64 bits) of a file's bytes; throws std::runtime_error if it cannot be read.
-std::uint64_t file_hash(const std::filesystem::path& path);
+/// FNV-1a (64 bits) of the files' bytes, each hashed in turn (Scene::inputs: the scene file and
+/// the mesh files it names); throws std::runtime_error naming a file that cannot be read.
+std::uint64_t inputs_hash(const std::vector<std::filesystem::path>& files);
 
 }  // namespace ressort::cli

@@ -99,19 +99,37 @@ std::string replaceable_output_dir(const fs::path& dir) {
   return "";
 }
 
+namespace {
+
+/// What a run into `dir` replaces: a symbolic link to a directory names the directory to
+/// replace (the link stays).
+fs::path replaced_target(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_symlink(dir, ec) && fs::is_directory(dir, ec) ? fs::canonical(dir) : normal(dir);
+}
+
+/// This process's staging directory of a run into `target` with id `tag`.
+fs::path staging_path(const fs::path& target, const std::string& tag) {
+  return target.parent_path() / fmt::format("{}{}-{}", staging_prefix(target), ::getpid(), tag);
+}
+
+}  // namespace
+
+fs::path create_staging_directory(const fs::path& dir, const std::string& tag) {
+  const fs::path path = staging_path(replaced_target(dir), tag);
+  fs::create_directory(path);
+  return path;
+}
+
 OutputSet::OutputSet(fs::path dir, std::string command, std::string run_id, const fs::path& adopt)
     : dir_(std::move(dir)),
       command_(std::move(command)),
       run_id_(run_id.empty() ? new_run_id() : std::move(run_id)) {
   if (const std::string why = replaceable_output_dir(dir_); !why.empty())
     throw std::runtime_error(dir_.string() + ": " + why);
-  std::error_code ec;
-  // A symbolic link to a directory: the directory it names is replaced, the link stays.
-  target_ =
-      fs::is_symlink(dir_, ec) && fs::is_directory(dir_, ec) ? fs::canonical(dir_) : normal(dir_);
+  target_ = replaced_target(dir_);
   fs::create_directories(target_.parent_path());
-  staging_ =
-      target_.parent_path() / fmt::format("{}{}-{}", staging_prefix(target_), ::getpid(), run_id_);
+  staging_ = staging_path(target_, run_id_);
   if (!adopt.empty()) {
     // Under this process's name: alive, it is nobody's to remove.
     if (::rename(adopt.c_str(), staging_.c_str()) != 0)

@@ -82,6 +82,12 @@ class OutputSet {
   bool committed_ = false;
 };
 
+/// Creates a new hidden directory beside `dir`, named as this process's staging directory of a
+/// run into `dir` with id `tag`, and returns it: an OutputSet may adopt it, and if this process
+/// dies first the next run into `dir` removes it as stale.
+std::filesystem::path create_staging_directory(const std::filesystem::path& dir,
+                                               const std::string& tag);
+
 /// The staging directories of runs into `dir` that exist now (killed or running), in name order.
 std::vector<std::filesystem::path> staging_directories(const std::filesystem::path& dir);
 

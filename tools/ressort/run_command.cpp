@@ -48,6 +48,8 @@ struct RunResult {
   int interrupted = 0;  ///< SIGINT or SIGTERM when the run stopped on one, else 0
   /// "by SIGINT at frame 12 (t = 0.2 s)" when interrupted
   std::string interruption;
+  /// Interrupted with --checkpoint-every: the set holds a checkpoint of where it stopped.
+  bool resumable = false;
 };
 
 /// The surfaces of a scene's mesh bodies as one mesh: their vertices one body after the other,
@@ -253,8 +255,13 @@ RunResult simulate(const scene::Scene& scene, World& world, const std::filesyste
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   // Also after a blow-up: the frames before it are good (the world keeps its last good state).
-  // The set is then complete: the checkpoint is no part of it.
-  if (checkpointing != nullptr) {
+  // The set is then complete: the checkpoint is no part of it. A run stopped by SIGINT or
+  // SIGTERM (a cluster's time limit) keeps one taken now, in its interrupted set, so that
+  // `ressort resume` can take the run on to its end.
+  if (checkpointing != nullptr && result.interrupted != 0 && world.status().ok()) {
+    save();
+    result.resumable = true;
+  } else if (checkpointing != nullptr) {
     std::error_code ignored;
     std::filesystem::remove(checkpointing->file, ignored);
     std::filesystem::remove(checkpointing->file.string() + ".tmp", ignored);  // a killed write's
@@ -564,11 +571,30 @@ int execute(const RunOptions& options, Prepared& p, std::optional<Checkpointing>
   }
   if (result.interrupted != 0) {
     std::cerr << fmt::format(
-        "ressort: interrupted {}: wrote complete outputs up to that frame in {}\n",
-        result.interruption, out.string());
+        "ressort: interrupted {}: wrote complete outputs up to that frame in {}{}\n",
+        result.interruption, out.string(),
+        result.resumable
+            ? fmt::format(", with a checkpoint: `ressort resume {}` continues it", out.string())
+            : "");
     return interrupted_exit_code(result.interrupted);
   }
   return exit_ok;
+}
+
+/// Copies the files of the interrupted set in `dir` that a resumed run continues (the two
+/// growing CSVs, as the staging directory's `.partial` files, and the checkpoint) into a new
+/// staging directory beside it, and returns that directory.
+std::filesystem::path copy_interrupted_set(const std::filesystem::path& dir,
+                                           const std::string& run_id) {
+  namespace fs = std::filesystem;
+  const fs::path staging = create_staging_directory(dir, run_id + "-resume");
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"trajectory.csv", "trajectory.csv.partial"},
+        {"energy.csv", "energy.csv.partial"},
+        {checkpoint_name, checkpoint_name}}) {
+    fs::copy_file(dir / from, staging / to);
+  }
+  return staging;
 }
 
 /// RESSORT_TEST_STOP_AT_STEP (tests only, see Checkpointing::stop_at_step), or −1.
@@ -614,7 +640,7 @@ int run_command(const RunOptions& options) {
     Checkpointing& c = checkpointing.emplace();
     const std::filesystem::path scene_file = std::filesystem::absolute(options.scene);
     try {
-      c.base.scene_hash = file_hash(scene_file);
+      c.base.scene_hash = inputs_hash(p.scene->inputs);
     } catch (const std::exception& e) {
       return error(exit_bad_input, e.what());
     }
@@ -647,7 +673,7 @@ int resume_command(const ResumeOptions& options) {
     std::error_code ec;
     if (fs::exists(staging / checkpoint_name, ec)) stopped.push_back(staging);
   }
-  if (stopped.empty()) {
+  if (stopped.empty() && !fs::exists(dir / checkpoint_name)) {
     return error(exit_bad_input,
                  fmt::format("resume {}: no checkpoint to resume (a run into it with "
                              "--checkpoint-every that stopped before its end leaves one)",
@@ -660,27 +686,57 @@ int resume_command(const ResumeOptions& options) {
                     "but the one to resume",
                     dir.string(), stopped.size(), stopped[0].string(), stopped[1].string()));
   }
-  const fs::path staging = stopped.front();
-  const fs::path file = staging / checkpoint_name;
+  // Or a run stopped by SIGINT or SIGTERM put its interrupted set in place with a checkpoint:
+  // a copy of it continues (the set stays as it is until the resumed one replaces it).
+  const bool interrupted_set = stopped.empty() && fs::exists(dir / checkpoint_name);
+  const fs::path file = interrupted_set ? dir / checkpoint_name : stopped.front() / checkpoint_name;
   const auto bad = [&](const std::string& what) {
     return error(exit_bad_input, fmt::format("{}: {}", file.string(), what));
   };
-  if (const long pid = staging_pid(staging); running(pid))
-    return bad(fmt::format("its run is still going (process {})", pid));
+  if (!interrupted_set) {
+    if (const long pid = staging_pid(stopped.front()); running(pid))
+      return bad(fmt::format("its run is still going (process {})", pid));
+  }
   RunCheckpoint checkpoint;
   try {
     checkpoint = read_checkpoint(file);
   } catch (const CheckpointError& e) {
     return bad(e.what());
   }
-  try {
-    if (file_hash(checkpoint.scene) != checkpoint.scene_hash)
-      return bad(fmt::format(
-          "its scene {} changed since the run started (its bytes differ): run it again from the "
-          "start",
-          checkpoint.scene));
-  } catch (const std::exception&) {
+  if (std::ifstream probe(checkpoint.scene); !probe)
     return bad(fmt::format("its scene {} cannot be read", checkpoint.scene));
+
+  RunOptions run;
+  run.scene = checkpoint.scene;
+  run.sets = checkpoint.overrides;
+  run.out = options.dir;
+  run.threads = checkpoint.threads;
+  run.until_equilibrium = checkpoint.until_equilibrium;
+  run.tolerance = checkpoint.tolerance;
+  run.checkpoint_every = checkpoint.checkpoint_every;
+  Prepared p = prepare(run);
+  if (p.error != exit_ok) return p.error;
+  // The scene as loaded names the files it was made from: the scene and its mesh files.
+  try {
+    if (inputs_hash(p.scene->inputs) != checkpoint.scene_hash)
+      return bad(fmt::format(
+          "its scene {} or a mesh file it names changed since the run started (their bytes "
+          "differ): run it again from the start",
+          checkpoint.scene));
+  } catch (const std::exception& e) {
+    return bad(fmt::format("its scene {} cannot be read: {}", checkpoint.scene, e.what()));
+  }
+  fs::path staging;
+  if (interrupted_set) {
+    try {
+      staging = copy_interrupted_set(dir, checkpoint.run_id);
+    } catch (const std::exception& e) {
+      return error(exit_io_error,
+                   fmt::format("resume {}: cannot copy its outputs to continue them: {}",
+                               dir.string(), e.what()));
+    }
+  } else {
+    staging = stopped.front();
   }
   // The lengths the checkpoint recorded must be there (they were synced before it was written).
   for (const auto& [name, bytes] :
@@ -694,16 +750,6 @@ int resume_command(const ResumeOptions& options) {
                              partial.string(), bytes));
   }
 
-  RunOptions run;
-  run.scene = checkpoint.scene;
-  run.sets = checkpoint.overrides;
-  run.out = options.dir;
-  run.threads = checkpoint.threads;
-  run.until_equilibrium = checkpoint.until_equilibrium;
-  run.tolerance = checkpoint.tolerance;
-  run.checkpoint_every = checkpoint.checkpoint_every;
-  Prepared p = prepare(run);
-  if (p.error != exit_ok) return p.error;
   try {
     p.world->restore(checkpoint.world);
   } catch (const std::invalid_argument& e) {

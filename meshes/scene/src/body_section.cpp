@@ -219,6 +219,7 @@ BodyRead read_body(const JsonNode& node, BodyForm form, const std::filesystem::p
     MeshBody m = read_mesh(node, *mesh, file, form == BodyForm::scene ? "a scene" : "a body");
     def = mesh_body(m.network->model, std::move(m.initial));
     body.mesh = std::move(m.network);
+    body.mesh_files = std::move(m.files);
   } else {
     read_particles(node, def);
     read_pins(node, def);

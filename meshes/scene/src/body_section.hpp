@@ -38,7 +38,8 @@ struct BodyRead {
   /// accepted by check_body, rest lengths left out filled in with the initial distance, and the
   /// mesh's surface triangles and embedding for a mesh body.
   BodyDef def;
-  std::shared_ptr<const meshes::Network> mesh;  ///< its "mesh" section's network, or null
+  std::shared_ptr<const meshes::Network> mesh;    ///< its "mesh" section's network, or null
+  std::vector<std::filesystem::path> mesh_files;  ///< the files its "mesh" section read
 };
 
 /// Reads the body described by `node` (its keys are checked by the caller). For

@@ -190,6 +190,7 @@ MeshBody read_mesh(const JsonNode& body, const JsonNode& mesh,
     out.initial.v.colwise() = v->vector3("initial velocity [vx, vy, vz] of every particle in m/s");
   }
   out.network = std::move(network);
+  out.files = meshes::mesh_input_files(path);
   return out;
 }
 

@@ -17,7 +17,8 @@ namespace ressort::scene::detail {
 struct MeshBody {
   /// Never null; not yet shared, so read_body can move its springs into the body definition.
   std::shared_ptr<meshes::Network> network;
-  State initial;  ///< x m, v m/s, 3×N
+  State initial;                             ///< x m, v m/s, 3×N
+  std::vector<std::filesystem::path> files;  ///< the files read (meshes::mesh_input_files)
 };
 
 /// Builds a body's particles, masses, pins and springs from its "mesh" section `mesh`: the file

@@ -386,6 +386,7 @@ void read_bodies(const JsonNode& root, const JsonNode& list, const std::filesyst
     const int first =
         k == 0 ? 0 : scene.bodies.back().first_particle + scene.bodies.back().def.size();
     if (!scene.mesh && body.mesh) scene.mesh = body.mesh;  // the first mesh body's, as before
+    scene.inputs.insert(scene.inputs.end(), body.mesh_files.begin(), body.mesh_files.end());
     scene.bodies.push_back(
         SceneBody{std::move(name), std::move(body.def), std::move(body.mesh), first});
   }
@@ -401,6 +402,7 @@ Scene read_scene(const JsonNode& root, const std::filesystem::path& file,
                      "a scene is an object; see meshes/scene/README.md");
   Scene scene;
   scene.source = file;
+  scene.inputs.push_back(file);
   if (const auto schema = root.optional_member("$schema"))
     schema->string("the schema's path or URL");
   const auto name = root.optional_member("name");
@@ -441,6 +443,7 @@ Scene read_scene(const JsonNode& root, const std::filesystem::path& file,
     scene.model = to_model(body.def);
     scene.initial = initial_state(body.def);
     scene.mesh = body.mesh;
+    scene.inputs.insert(scene.inputs.end(), body.mesh_files.begin(), body.mesh_files.end());
     scene.bodies.push_back(SceneBody{scene.name, std::move(body.def), std::move(body.mesh), 0});
   }
   scene.model.gravity = gravity;

@@ -13,6 +13,13 @@ bool is_tet_mesh_file(const std::filesystem::path& file) {
   return ext == ".node" || ext == ".ele" || ext == ".msh" || ext == ".vtk" || ext == ".mesh";
 }
 
+std::vector<std::filesystem::path> mesh_input_files(const std::filesystem::path& file) {
+  const std::string ext = detail::lower_extension(file);
+  if (ext != ".node" && ext != ".ele") return {file};
+  std::filesystem::path node = file, ele = file;
+  return {node.replace_extension(".node"), ele.replace_extension(".ele")};
+}
+
 TetMesh read_tet_mesh(const std::filesystem::path& file) {
   const std::string ext = detail::lower_extension(file);
   TetMesh mesh;

@@ -20,6 +20,10 @@ struct TetMesh {
 /// True if `file` has a tet-mesh extension: .node, .ele, .msh, .vtk or .mesh (Medit).
 bool is_tet_mesh_file(const std::filesystem::path& file);
 
+/// The files reading `file` as a mesh opens: the TetGen pair (.node and .ele of the same stem)
+/// for either of them, else `file` itself.
+std::vector<std::filesystem::path> mesh_input_files(const std::filesystem::path& file);
+
 /// Reads a tet mesh, choosing the reader by extension (.node or .ele: the TetGen pair with the
 /// same stem; .msh: Gmsh; .vtk: legacy VTK). Unknown `$Sections` of Gmsh files are skipped.
 /// Throws MeshError naming the file and line for a missing or truncated file, a bad number, an

@@ -41,6 +41,9 @@ struct Scene {
   double duration = 0.0;         ///< simulated time, s (> 0)
   double frame_rate = 0.0;       ///< output frames per simulated second, 1/s (> 0)
   std::filesystem::path source;  ///< the file the scene was loaded from, as given
+  /// Every file the scene was made from: `source`, then the files of each "mesh" section in
+  /// body order (paths as resolved), so that a checkpoint can tell when any of them changed.
+  std::vector<std::filesystem::path> inputs;
   /// The network of the scene's "mesh" section (surface, embedding, spring kinds, import
   /// report), or null for a scene that lists its particles; its springs are the body's
   /// (SceneBody::mesh).
