@@ -141,10 +141,11 @@ TEST_F(RunCommand, SetReachesABodysKeys) {
 }
 
 TEST_F(RunCommand, ExportFramesJoinsTheMeshBodiesSurfaces) {
-  const Result r = run(quote(two_bodies) + " --duration 0.05 --out result --export-frames frames");
+  const Result r =
+      run(quote(two_bodies) + " --duration 0.05 --out result --export-frames result/frames");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The cloth is the only mesh body: its 256 vertices and 450 triangles in every frame.
-  const auto lines = read_lines(work() / "frames" / "two_bodies_000000.obj");
+  const auto lines = read_lines(work() / "result" / "frames" / "two_bodies_000000.obj");
   const auto count = [&](const char* start) {
     return std::count_if(lines.begin(), lines.end(),
                          [&](const std::string& l) { return l.rfind(start, 0) == 0; });

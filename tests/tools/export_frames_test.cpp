@@ -62,28 +62,28 @@ int vertex_lines(const fs::path& file) {
 TEST_F(ExportFrames, JellyDropWritesOneObjPerFrame) {
   // 0.1 s at 60 frames/s: frames 0 … 6.
   ASSERT_EQ(run(cli_test::quote(cli_test::scenes_dir / "jelly_drop.json") +
-                " --duration 0.1 --export-frames frames --out csv"),
+                " --duration 0.1 --export-frames csv/frames --out csv"),
             0)
       << err_;
   int files = 0;
-  for (const auto& entry : fs::directory_iterator(dir_ / "frames")) {
+  for (const auto& entry : fs::directory_iterator(dir_ / "csv" / "frames")) {
     if (entry.path().filename() == ".ressort-output") continue;  // the set's manifest
     ++files;
     EXPECT_EQ(entry.path().extension(), ".obj");
     EXPECT_EQ(vertex_lines(entry.path()), 98) << entry.path();  // the cube's surface vertices
   }
   EXPECT_EQ(files, 7);
-  EXPECT_TRUE(fs::exists(dir_ / "frames" / "jelly_drop_000006.obj"));
+  EXPECT_TRUE(fs::exists(dir_ / "csv" / "frames" / "jelly_drop_000006.obj"));
 }
 
 TEST_F(ExportFrames, PlyAndGlbFormats) {
   for (const std::string format : {"ply", "glb"}) {
     ASSERT_EQ(run(cli_test::quote(cli_test::scenes_dir / "jelly_drop.json") +
-                  " --duration 0.02 --export-frames " + format + " --export-format " + format +
+                  " --duration 0.02 --export-frames csv/" + format + " --export-format " + format +
                   " --out csv"),
               0)
         << err_;
-    EXPECT_TRUE(fs::exists(dir_ / format / ("jelly_drop_000001." + format))) << format;
+    EXPECT_TRUE(fs::exists(dir_ / "csv" / format / ("jelly_drop_000001." + format))) << format;
   }
 }
 
@@ -94,13 +94,16 @@ TEST_F(ExportFrames, BadRequestsExit2AndWriteNothing) {
   EXPECT_EQ(err_,
             "ressort: error: --export-frames: oscillator.json has no \"mesh\" section, so no "
             "surface to export\n");
-  std::ofstream(dir_ / "taken") << "a file";
+  // Frames outside the output directory would be a second set, put in place apart.
   EXPECT_EQ(run(cli_test::quote(cli_test::scenes_dir / "jelly_drop.json") +
-                " --export-frames taken --out csv"),
+                " --export-frames frames --out csv"),
             2);
-  EXPECT_EQ(err_, "ressort: error: --export-frames taken: exists and is not a directory\n");
+  EXPECT_EQ(err_,
+            "ressort: error: --export-frames frames: is outside the output directory csv: put "
+            "the frames inside it (e.g. --export-frames csv/frames), so that they and the CSVs "
+            "appear together as one set\n");
   EXPECT_EQ(run(cli_test::quote(cli_test::scenes_dir / "jelly_drop.json") +
-                " --export-frames f --export-format fbx --out csv"),
+                " --export-frames csv/f --export-format fbx --out csv"),
             2);
   EXPECT_FALSE(fs::exists(dir_ / "csv"));
   EXPECT_FALSE(fs::exists(dir_ / "frames"));

@@ -378,8 +378,8 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& options) {
       ->needs(until);
   CLI::Option* frames =
       run->add_option("--export-frames", options.export_frames,
-                      "Write the mesh surface of each frame into DIR (scenes with "
-                      "a \"mesh\" section)")
+                      "Write the mesh surface of each frame into DIR, inside the output "
+                      "directory (scenes with a \"mesh\" section)")
           ->type_name("DIR");
   run->add_option("--export-format", options.export_format,
                   "Format of the exported frames: obj (default), ply or glb (glTF binary)")
@@ -464,17 +464,16 @@ Prepared prepare(const RunOptions& options) {
                             scene.source.filename().string()));
       return p;
     }
-    if (const std::string reason = replaceable_output_dir(frames_dir); !reason.empty()) {
-      p.error =
-          error(exit_bad_input, fmt::format("--export-frames {}: {}", frames_dir.string(), reason));
-      return p;
-    }
-    // Replacing the frames' directory would take an output directory inside it along.
-    if (path_within(p.out, frames_dir) && !path_within(frames_dir, p.out)) {
-      p.error = error(exit_bad_input,
-                      fmt::format("--export-frames {}: holds the output directory {}: put the "
-                                  "frames inside it or beside it",
-                                  frames_dir.string(), p.out.string()));
+    // One run's outputs appear together (output_set.hpp): frames elsewhere would be a second
+    // directory put in place apart from the CSVs, and a kill between the two would leave one
+    // run's frames beside another's CSVs.
+    if (!path_within(frames_dir, p.out)) {
+      p.error = error(
+          exit_bad_input,
+          fmt::format("--export-frames {}: is outside the output directory {}: put the frames "
+                      "inside it (e.g. --export-frames {}), so that they and the CSVs appear "
+                      "together as one set",
+                      frames_dir.string(), p.out.string(), (p.out / "frames").string()));
       return p;
     }
   }
@@ -522,20 +521,15 @@ int execute(const RunOptions& options, Prepared& p, std::optional<Checkpointing>
   RunResult result;
   // The outputs are written into staging directories and put in place together at the end
   // (output_set.hpp): a kill leaves the previous complete set or this one, never a mix.
-  std::optional<OutputSet> csv_set, frames_set;
+  std::optional<OutputSet> csv_set;
   try {
     csv_set.emplace(out, "run", resumed != nullptr ? resumed->run_id : std::string(), adopt);
     std::optional<MeshFrames> mesh_frames;
     if (scene.mesh && !options.export_frames.empty()) {
       const meshes::ExportFormat format = *meshes::export_format_from_name(options.export_format);
       const std::string stem = scene.source.stem().string();
-      // Frames in the output directory or under it: part of its set; elsewhere, a set of
-      // their own, put in place just before the CSV set.
-      std::filesystem::path staged = csv_set->staged(frames_dir);
-      if (staged.empty()) {
-        frames_set.emplace(frames_dir, "run --export-frames", csv_set->run_id());
-        staged = frames_set->staging();
-      }
+      // Frames in the output directory or under it (prepare() checked): part of its set.
+      const std::filesystem::path staged = csv_set->staged(frames_dir);
       std::filesystem::create_directories(staged);
       SceneSurface surface(scene);
       meshes::FrameExporter exporter(staged, stem, format, surface.triangles);
@@ -553,14 +547,12 @@ int execute(const RunOptions& options, Prepared& p, std::optional<Checkpointing>
                  resumed != nullptr ? &resumed->progress : nullptr);
     const std::string status =
         result.interrupted != 0 ? "interrupted " + result.interruption : "complete";
-    if (frames_set) frames_set->commit(status);
     csv_set->commit(status);
   } catch (const std::bad_alloc&) {
     throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
     std::string cause = e.what();
-    for (const std::optional<OutputSet>* set : {&csv_set, &frames_set})
-      if (set->has_value()) cause = (*set)->final_text(cause);
+    if (csv_set) cause = csv_set->final_text(cause);
     return error(exit_io_error,
                  fmt::format("cannot write the outputs in {}: {}", out.string(), cause));
   }
