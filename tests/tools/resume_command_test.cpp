@@ -258,7 +258,7 @@ TEST_F(ResumeCommand, BadCheckpointsAreRefusedWithOneLineNamingTheFile) {
   std::string version = good;
   version[19] = static_cast<char>(version[19] + 1);  // the format version, after the magic
   write(file, version);
-  refused("checkpoint format 2");
+  refused("checkpoint format 3");
   write(file, good);
   write(scene_, scene + " ");
   refused("changed since the run started");
@@ -272,16 +272,23 @@ TEST_F(ResumeCommand, BadCheckpointsAreRefusedWithOneLineNamingTheFile) {
   expect_same_outputs("full", "x");
 }
 
-// The checkpoint's hash covers the mesh files a scene names, not only the scene: a resumed run
-// of a changed mesh would continue another network's trajectory.
-TEST_F(ResumeCommand, AChangedMeshFileIsRefused) {
-  const fs::path mesh = work() / "cloth.obj";
-  fs::copy_file(scenes_dir / "../../meshes/models/cloth_quad_16x16.obj", mesh);
-  const fs::path scene = work() / "cloth.json";
+// A 16×16 cloth pinned at a corner, copied into work() with its mesh file (0.2 s, 1 ms steps,
+// frames every 20 steps): returns the scene's path.
+fs::path write_cloth_scene(const fs::path& dir) {
+  fs::copy_file(scenes_dir / "../../meshes/models/cloth_quad_16x16.obj", dir / "cloth.obj");
+  const fs::path scene = dir / "cloth.json";
   std::ofstream(scene) << R"({"integrator": "semi-implicit-euler", "dt": 0.001, "duration": 0.2,
     "frame_rate": 50, "mesh": {"file": "cloth.obj", "mass": {"total": 1},
     "springs": {"structural": {"stiffness": 100}}, "pins": {"indices": [0]}},
     "forces": {"gravity": {"acceleration": [0, -9.81, 0]}}})";
+  return scene;
+}
+
+// The checkpoint's hash covers the mesh files a scene names, not only the scene: a resumed run
+// of a changed mesh would continue another network's trajectory.
+TEST_F(ResumeCommand, AChangedMeshFileIsRefused) {
+  const fs::path scene = write_cloth_scene(work());
+  const fs::path mesh = work() / "cloth.obj";
   std::string why;
   ASSERT_TRUE(
       kill_at_step({"run", scene.string(), "--out", "x", "--checkpoint-every", "0.05"}, 120, why))
@@ -295,6 +302,42 @@ TEST_F(ResumeCommand, AChangedMeshFileIsRefused) {
   std::ofstream(mesh, std::ios::binary | std::ios::trunc) << original;
   const Result again = ressort("resume x");
   EXPECT_EQ(again.exit_code, 0) << again.err;
+}
+
+// Mesh frames are continued too: a run with --export-frames killed between checkpoints (so its
+// frames run past the checkpoint, and the resumed run must drop them), or stopped by SIGTERM,
+// and resumed, exports the files of an uninterrupted run, byte for byte.
+TEST_F(ResumeCommand, MeshFramesResumeToTheSameFiles) {
+  const fs::path scene = write_cloth_scene(work());
+  const Result full = run(quote(scene.string()) + " --out full --export-frames full/frames");
+  ASSERT_EQ(full.exit_code, 0) << full.err;
+  std::string why;
+  ASSERT_TRUE(kill_at_step({"run", scene.string(), "--out", "killed", "--export-frames",
+                            "killed/frames", "--checkpoint-every", "0.05"},
+                           130, why))
+      << why;
+  std::string log;
+  const int status = signal_at_step({"run", scene.string(), "--out", "stopped", "--export-frames",
+                                     "stopped/frames", "--checkpoint-every", "0.05"},
+                                    130, SIGTERM, log);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 143) << status << ": " << log;
+  EXPECT_TRUE(fs::exists(work() / "stopped" / "frames" / "cloth_000007.obj"));  // to t = 0.14 s
+  for (const std::string dir : {"killed", "stopped"}) {
+    SCOPED_TRACE(dir);
+    const Result again = ressort("resume " + dir);
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    expect_same_outputs("full", dir);
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(work() / "full" / "frames")) {
+      names.push_back(e.path().filename().string());
+      EXPECT_TRUE(bytes_of(e.path()) == bytes_of(work() / dir / "frames" / names.back()))
+          << names.back();
+    }
+    EXPECT_EQ(names.size(), 11u);  // frames 0 to 10
+    EXPECT_EQ(static_cast<std::size_t>(std::distance(
+                  fs::directory_iterator(work() / dir / "frames"), fs::directory_iterator())),
+              names.size());
+  }
 }
 
 TEST_F(ResumeCommand, BadOptionsAndNothingToResumeAreBadInput) {

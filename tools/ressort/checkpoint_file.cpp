@@ -20,7 +20,7 @@ namespace {
 // bits they are (doubles included: a resumed run must continue from the very same bits); the
 // mark refuses a file from a machine of the other order. The version changes with the payload.
 constexpr std::string_view magic = "ressort checkpoint\n";
-constexpr std::uint32_t format_version = 1;
+constexpr std::uint32_t format_version = 2;  // 2: the frame export options
 constexpr std::uint32_t byte_order_mark = 0x01020304;
 constexpr std::size_t header_size = magic.size() + 4 + 4 + 8;
 
@@ -121,6 +121,8 @@ std::string payload(const RunCheckpoint& c) {
   w.put(static_cast<std::uint8_t>(c.until_equilibrium));
   w.put(c.tolerance);
   w.put(c.checkpoint_every);
+  w.put(c.export_frames);
+  w.put(c.export_format);
   w.put(c.run_id);
   const RunProgress& p = c.progress;
   w.put(p.steps);
@@ -174,6 +176,8 @@ RunCheckpoint parse(std::string_view bytes) {
   c.until_equilibrium = r.get<std::uint8_t>("the options") != 0;
   c.tolerance = r.get<double>("the options");
   c.checkpoint_every = r.get<double>("the options");
+  c.export_frames = r.text("the options");
+  c.export_format = r.text("the options");
   c.run_id = r.text("the run id");
   RunProgress& p = c.progress;
   p.steps = r.get<std::int64_t>("the progress");

@@ -37,7 +37,10 @@ struct RunCheckpoint {
   bool until_equilibrium = false;      ///< --until-equilibrium
   double tolerance = 0.0;              ///< --tolerance, dimensionless
   double checkpoint_every = 0.0;       ///< --checkpoint-every, s of simulated time
-  std::string run_id;                  ///< the output set's run id
+  /// --export-frames relative to the output directory (inside it), "" without
+  std::string export_frames;
+  std::string export_format;  ///< --export-format
+  std::string run_id;         ///< the output set's run id
   RunProgress progress;
   Checkpoint world;
 };

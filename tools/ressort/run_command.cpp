@@ -479,12 +479,6 @@ Prepared prepare(const RunOptions& options) {
   }
   // What a checkpoint does not hold (ressort/checkpoint.hpp, README.md "Checkpoints and resume").
   if (options.checkpoint_every > 0.0) {
-    if (!options.export_frames.empty()) {
-      p.error = error(exit_bad_input,
-                      "--checkpoint-every: not with --export-frames (a resumed run cannot "
-                      "continue the mesh frames yet)");
-      return p;
-    }
     for (const scene::SceneBody& b : scene.bodies) {
       if (b.def.collision.with_bodies || b.def.collision.self) {
         p.error = error(exit_bad_input,
@@ -532,7 +526,11 @@ int execute(const RunOptions& options, Prepared& p, std::optional<Checkpointing>
       const std::filesystem::path staged = csv_set->staged(frames_dir);
       std::filesystem::create_directories(staged);
       SceneSurface surface(scene);
-      meshes::FrameExporter exporter(staged, stem, format, surface.triangles);
+      // A resumed run continues the numbering (and drops frames the killed run wrote past its
+      // checkpoint).
+      meshes::FrameExporter exporter(
+          staged, stem, format, surface.triangles,
+          resumed != nullptr ? static_cast<int>(resumed->progress.frames) : 0);
       mesh_frames.emplace(
           MeshFrames{std::move(surface), std::move(exporter),
                      frames_dir / (stem + "_*" + std::string(meshes::export_extension(format)))});
@@ -573,19 +571,18 @@ int execute(const RunOptions& options, Prepared& p, std::optional<Checkpointing>
   return exit_ok;
 }
 
-/// Copies the files of the interrupted set in `dir` that a resumed run continues (the two
-/// growing CSVs, as the staging directory's `.partial` files, and the checkpoint) into a new
-/// staging directory beside it, and returns that directory.
+/// Copies the interrupted set in `dir` (its manifest aside) into a new staging directory beside
+/// it, the two growing CSVs as the `.partial` files a run appends to, and returns that
+/// directory: a resumed run continues the copy (its mesh frames too) and `dir` stays as it is
+/// until the finished set replaces it.
 std::filesystem::path copy_interrupted_set(const std::filesystem::path& dir,
                                            const std::string& run_id) {
   namespace fs = std::filesystem;
   const fs::path staging = create_staging_directory(dir, run_id + "-resume");
-  for (const auto& [from, to] :
-       {std::pair<std::string, std::string>{"trajectory.csv", "trajectory.csv.partial"},
-        {"energy.csv", "energy.csv.partial"},
-        {checkpoint_name, checkpoint_name}}) {
-    fs::copy_file(dir / from, staging / to);
-  }
+  fs::copy(dir, staging, fs::copy_options::recursive);
+  fs::remove(staging / manifest_name);
+  for (const char* name : {"trajectory.csv", "energy.csv"})
+    fs::rename(staging / name, staging / (std::string(name) + ".partial"));
   return staging;
 }
 
@@ -642,6 +639,14 @@ int run_command(const RunOptions& options) {
     c.base.until_equilibrium = options.until_equilibrium;
     c.base.tolerance = options.tolerance;
     c.base.checkpoint_every = options.checkpoint_every;
+    if (!options.export_frames.empty()) {  // inside the output directory (prepare() checked)
+      const auto normal = [](const std::filesystem::path& x) {
+        return std::filesystem::absolute(x).lexically_normal();
+      };
+      c.base.export_frames =
+          normal(options.export_frames).lexically_relative(normal(p.out)).generic_string();
+      c.base.export_format = options.export_format;
+    }
     c.stop_at_step = test_stop_step();
   }
   return execute(options, p, std::move(checkpointing), nullptr, {});
@@ -706,6 +711,10 @@ int resume_command(const ResumeOptions& options) {
   run.until_equilibrium = checkpoint.until_equilibrium;
   run.tolerance = checkpoint.tolerance;
   run.checkpoint_every = checkpoint.checkpoint_every;
+  if (!checkpoint.export_frames.empty()) {
+    run.export_frames = (dir / checkpoint.export_frames).lexically_normal().string();
+    run.export_format = checkpoint.export_format;
+  }
   Prepared p = prepare(run);
   if (p.error != exit_ok) return p.error;
   // The scene as loaded names the files it was made from: the scene and its mesh files.

@@ -48,11 +48,22 @@ const char* format_id(ExportFormat format) {
 }  // namespace
 
 FrameExporter::FrameExporter(std::filesystem::path dir, std::string stem, ExportFormat format,
-                             std::vector<std::array<int, 3>> triangles)
+                             std::vector<std::array<int, 3>> triangles, int first_frame)
     : dir_(std::move(dir)),
       stem_(std::move(stem)),
       format_(format),
-      triangles_(std::move(triangles)) {}
+      triangles_(std::move(triangles)),
+      frames_(first_frame) {
+  // Frames are written in order, so those past the checkpoint are the run from first_frame on.
+  for (int k = first_frame; std::filesystem::remove(path(k)); ++k) {
+  }
+}
+
+std::filesystem::path FrameExporter::path(int frame) const {
+  char number[16];
+  std::snprintf(number, sizeof number, "_%06d", frame);
+  return dir_ / (stem_ + number + std::string(export_extension(format_)));
+}
 
 std::filesystem::path FrameExporter::write(const Eigen::Matrix3Xd& positions) {
   // One mesh, one default material (exporters expect one), one root node. aiScene's destructor
@@ -85,10 +96,7 @@ std::filesystem::path FrameExporter::write(const Eigen::Matrix3Xd& positions) {
       face.mIndices[c] = static_cast<unsigned>(triangles_[f][static_cast<std::size_t>(c)]);
   }
 
-  char number[16];
-  std::snprintf(number, sizeof number, "_%06d", frames_);
-  const std::filesystem::path path =
-      dir_ / (stem_ + number + std::string(export_extension(format_)));
+  const std::filesystem::path path = this->path(frames_);
   const std::filesystem::path partial = path.string() + ".partial";
   Assimp::Exporter exporter;
   if (exporter.Export(&scene, format_id(format_), partial.string()) != aiReturn_SUCCESS) {

@@ -30,13 +30,18 @@ std::string_view export_extension(ExportFormat format);
 /// never leaves a half-written frame under its final name.
 class FrameExporter {
  public:
-  /// An exporter into the existing directory `dir`, for `triangles` over surface vertices.
+  /// An exporter into the existing directory `dir`, for `triangles` over surface vertices,
+  /// whose next frame is `first_frame`. Frames from `first_frame` on that `dir` already holds
+  /// (written by a run killed after the checkpoint that a resumed run continues) are removed.
   FrameExporter(std::filesystem::path dir, std::string stem, ExportFormat format,
-                std::vector<std::array<int, 3>> triangles);
+                std::vector<std::array<int, 3>> triangles, int first_frame = 0);
 
   /// Writes the next frame with surface vertex positions `positions` (m, 3×S) and returns its
   /// path. Throws std::runtime_error if assimp cannot write it.
   std::filesystem::path write(const Eigen::Matrix3Xd& positions);
+
+  /// The file of frame `frame`: `<dir>/<stem>_<frame:06>.<ext>`.
+  std::filesystem::path path(int frame) const;
 
   /// Number of frames written.
   int frames() const { return frames_; }
