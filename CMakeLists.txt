@@ -46,6 +46,12 @@ add_library(ressort_warnings INTERFACE)
 target_compile_options(ressort_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${RESSORT_WARNINGS_AS_ERRORS}>:-Werror>)
 
+# Determinism across a portable and a CPU-tuned build (-march=native, engine/README.md §11): in
+# C++ GCC contracts a * b + c into a fused multiply-add by default wherever the CPU has one, so
+# a tuned build of any target that computes values (a test's initial state, a scene's rest
+# lengths) would compute others. No target of the project contracts.
+add_compile_options(-ffp-contract=off)
+
 include(GNUInstallDirs)
 add_subdirectory(engine)
 if(RESSORT_BUILD_MESHES)

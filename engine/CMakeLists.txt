@@ -57,6 +57,12 @@ target_compile_options(ressort_engine PRIVATE -fno-math-errno -fno-trapping-math
 # with OpenMP on, would otherwise split its own products over every core on its own, a pool
 # whose spinning threads slowed two implicit-Euler tests run side by side 7-fold.
 target_compile_definitions(ressort_engine PRIVATE EIGEN_DONT_PARALLELIZE)
+# Determinism across a portable and a CPU-tuned build (engine/README.md §11): Eigen vectorizes
+# the 3×3 and 3-vector products with unaligned packets whose width (2 with SSE2, 4 with AVX)
+# decides which coefficients take the packet path and which the scalar one, and the two sum a
+# row's terms in different orders. Scalar for every fixed-size object, on every build: public,
+# so that every translation unit instantiates the same Eigen code.
+target_compile_definitions(ressort_engine PUBLIC EIGEN_UNALIGNED_VECTORIZE=0)
 
 install(TARGETS ressort_engine EXPORT ressortTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

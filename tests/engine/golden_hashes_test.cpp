@@ -105,5 +105,18 @@ TEST(GoldenHashes, EveryIntegratorEndsWhereItDidAndTheSameOnEveryRunAndThreadCou
   if (changed) std::printf("The hashes of this build (golden_hashes.txt):\n%s", table.c_str());
 }
 
+#if defined(RESSORT_TUNED_BUILD)
+// The tuned twin of this test (tests/engine/CMakeLists.txt, RESSORT_TUNED_CHECK) says what
+// -march=native gave it, so that a pass on a CPU without wider instructions is not taken for a
+// check of them.
+TEST(GoldenHashes, TheTunedBuildUsesWiderInstructions) {
+#if defined(__AVX__) || defined(__FMA__)
+  SUCCEED();
+#else
+  GTEST_SKIP() << "this CPU has neither AVX nor FMA: the tuned build is the portable one";
+#endif
+}
+#endif
+
 }  // namespace
 }  // namespace ressort

@@ -95,22 +95,22 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
 void ImplicitEuler::solve(const Eigen::VectorXd& rhs, const SolverSettings& settings,
                           SolverStats& stats) {
   ++stats.solves;
-  auto iterate = [&](auto& cg) {
-    cg.setTolerance(settings.tolerance);
-    cg.setMaxIterations(settings.max_iterations);
-    cg.compute(A_);
-    dv_ = cg.solveWithGuess(rhs, dv_);  // warm start: Δv changes slowly between steps
-    stats.last_iterations = static_cast<int>(cg.iterations());
-    stats.last_error = cg.error();
-    stats.total_iterations += cg.iterations();
-    if (cg.info() != Eigen::Success) ++stats.unconverged;
+  auto iterate = [&](auto& preconditioner) {
+    preconditioner.compute(A_);
+    // Warm start: Δv changes slowly between steps.
+    const CgResult cg = conjugate_gradient(A_, preconditioner, rhs, dv_, settings.tolerance,
+                                           settings.max_iterations);
+    stats.last_iterations = cg.iterations;
+    stats.last_error = cg.error;
+    stats.total_iterations += cg.iterations;
+    if (!cg.converged) ++stats.unconverged;
   };
   switch (settings.method) {
     case LinearSolver::cg_jacobi:
-      iterate(cg_);
+      iterate(jacobi_);
       return;
     case LinearSolver::cg_incomplete_cholesky:
-      iterate(cg_ic_);
+      iterate(incomplete_cholesky_);
       return;
     case LinearSolver::direct_ldlt: {
       // The pattern never changes (solve_constrained rewrites values only): order once.

@@ -3,8 +3,9 @@
 //   (M − h ∂F/∂v − h² ∂F/∂x) Δv = h (F + h ∂F/∂x v),   v' = v + Δv,   x' = x + h v'.
 // Or, with SolverSettings::linearization = predicted_position (Bullet's variant), one Newton
 // step from v' = v linearized at q = x + h v: (M − h ∂F/∂v − h² ∂F/∂x(q)) Δv = h F(q, v).
-// Solved on the free particles only (pinned ones filtered out, Baraff & Witkin §5.3) with Eigen's
-// ConjugateGradient and a Jacobi preconditioner. The sparse pattern (one 3×3 block per free
+// Solved on the free particles only (pinned ones filtered out, Baraff & Witkin §5.3) by conjugate
+// gradients with a Jacobi preconditioner (conjugate_gradient.hpp: Eigen's algorithm, sums in a
+// fixed order). The sparse pattern (one 3×3 block per free
 // particle and per spring or gravitating pair between free particles) is built once; each step
 // only rewrites the values in place through precomputed offsets.
 
@@ -15,6 +16,7 @@
 
 #include "contacts/contact_solver.hpp"
 #include "dynamics.hpp"
+#include "integrators/conjugate_gradient.hpp"
 #include "ressort/state.hpp"
 #include "ressort/world.hpp"
 
@@ -107,11 +109,10 @@ class ImplicitEuler {
   std::vector<BlockOffsets> diagonal_;  // per free particle
   std::vector<Coupling> spring_couplings_;
   std::vector<Coupling> gravitation_couplings_;
-  // A_ holds its lower triangle (A is symmetric): every solver reads that half.
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower> cg_;
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower,
-                           Eigen::IncompleteCholesky<double, Eigen::Lower>>
-      cg_ic_;
+  // A_ holds its lower triangle (A is symmetric): every solver reads that half. CG is
+  // conjugate_gradient.hpp's, with these preconditioners.
+  Eigen::DiagonalPreconditioner<double> jacobi_;
+  Eigen::IncompleteCholesky<double, Eigen::Lower> incomplete_cholesky_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;
   bool analyzed_ = false;        // ldlt_'s ordering and symbolic factorization of A_'s pattern
   Eigen::Matrix3Xd force_, kv_;  // F and (∂F/∂x) v, 3×N
