@@ -143,8 +143,7 @@ OutputSet::OutputSet(fs::path dir, std::string command, std::string run_id, cons
 
 std::vector<fs::path> staging_directories(const fs::path& dir) {
   std::error_code ec;
-  const fs::path target =
-      fs::is_symlink(dir, ec) && fs::is_directory(dir, ec) ? fs::canonical(dir, ec) : normal(dir);
+  const fs::path target = replaced_target(dir);
   const std::string prefix = staging_prefix(target);
   std::vector<fs::path> found;
   for (const fs::directory_entry& entry : fs::directory_iterator(target.parent_path(), ec)) {
