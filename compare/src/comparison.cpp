@@ -83,8 +83,10 @@ Comparison run_comparison(const scene::Scene& scene, const ComparisonOptions& op
 
   // The classic world's stiffness is calibrated once for the scene and step.
   BulletOptions bullet = options.bullet;
+  const auto stop_requested = [&] { return options.stop && options.stop(); };
   for (const RunSpec& spec : options.runs) {
-    if (spec.engine == Engine::bullet && spec.bullet == BulletMode::classic && !c.classic) {
+    if (spec.engine == Engine::bullet && spec.bullet == BulletMode::classic && !c.classic &&
+        !stop_requested()) {
       const Clock::time_point start = Clock::now();
       c.classic = calibrate_classic(scene, c.dt, bullet);
       bullet.classic_stiffness_scale = c.classic->scale;
@@ -95,17 +97,33 @@ Comparison run_comparison(const scene::Scene& scene, const ComparisonOptions& op
 
   // The runs, then their timing repeats.
   for (const RunSpec& spec : options.runs) {
+    if (!c.stopped.empty() || stop_requested()) {
+      if (c.stopped.empty()) c.stopped = "before the run of " + spec.id();
+      c.not_run.push_back(spec);
+      continue;
+    }
     const Clock::time_point start = Clock::now();
-    RunResult r = record_run(scene, spec, c.dt, c.frame_steps, bullet);
+    RunResult r = record_run(scene, spec, c.dt, c.frame_steps, bullet, options.stop);
     r.planned_steps = planned;
+    if (r.status == RunStatus::interrupted)
+      c.stopped =
+          detail::format("during the run of %s, after step %lld of %lld (t = %.6g s)",
+                         spec.id().c_str(), static_cast<long long>(r.steps),
+                         static_cast<long long>(planned), static_cast<double>(r.steps) * c.dt);
     // More timing repeats while the run's stepping has cost less than the budget.
     double spent = r.wall_s_per_step_repeats.empty()
                        ? 0.0
                        : r.wall_s_per_step_repeats.front() * static_cast<double>(r.steps);
-    while (r.steps > 0 && static_cast<int>(r.wall_s_per_step_repeats.size()) < options.repeats &&
-           spent < options.timing_budget) {
-      r.wall_s_per_step_repeats.push_back(time_run(scene, spec, c.dt, r.steps, bullet));
-      spent += r.wall_s_per_step_repeats.back() * static_cast<double>(r.steps);
+    try {
+      while (r.steps > 0 && r.status != RunStatus::interrupted &&
+             static_cast<int>(r.wall_s_per_step_repeats.size()) < options.repeats &&
+             spent < options.timing_budget) {
+        r.wall_s_per_step_repeats.push_back(
+            time_run(scene, spec, c.dt, r.steps, bullet, options.stop));
+        spent += r.wall_s_per_step_repeats.back() * static_cast<double>(r.steps);
+      }
+    } catch (const Stopped&) {  // the run is complete; its unfinished repeat is dropped
+      c.stopped = "during the timing repeats of " + spec.id() + " (its run complete)";
     }
     r.wall_s_per_step = median(r.wall_s_per_step_repeats);
     if (spec.engine == Engine::bullet) {
@@ -117,21 +135,36 @@ Comparison run_comparison(const scene::Scene& scene, const ComparisonOptions& op
     c.runs.push_back(std::move(r));
   }
 
-  // The reference: exact where the scene has a closed form, else rk4 refined against the runs.
+  // The reference: exact where the scene has a closed form, else rk4 refined against the runs
+  // (not after a stop: it may take as long as the runs).
   const Clock::time_point start = Clock::now();
   // Bodies in contact follow no closed form of the joined network.
   const std::optional<AnalyticSolution> exact =
       scene::bodies_collide(scene) ? std::nullopt
                                    : analytic_solution(scene.model, scene.initial, scene.duration);
+  const auto no_reference = [&](const std::string& why) {
+    c.reference = Reference{};
+    c.reference.kind = ReferenceKind::none;
+    c.reference.converged = false;
+    c.reference.description = "not computed: " + why + "; errors are not measured";
+  };
   if (exact) {
     c.reference.kind = ReferenceKind::analytic;
     c.reference.description = exact->description;
     c.reference.trajectory = sample_analytic(*exact, scene.model, c.frame_steps, c.dt);
+  } else if (!c.stopped.empty() || stop_requested()) {
+    if (c.stopped.empty()) c.stopped = "before the rk4 reference (every run complete)";
+    no_reference("the comparison was stopped before its rk4 reference");
   } else {
-    c.reference = rk4_reference(
-        scene, scene.settings, c.dt, c.frame_steps, c.norm,
-        [&](const Trajectory& candidate) { return smallest_error(c.runs, c.norm, candidate); },
-        options.max_reference_refine, options.reference_budget);
+    try {
+      c.reference = rk4_reference(
+          scene, scene.settings, c.dt, c.frame_steps, c.norm,
+          [&](const Trajectory& candidate) { return smallest_error(c.runs, c.norm, candidate); },
+          options.max_reference_refine, options.reference_budget, options.stop);
+    } catch (const Stopped&) {
+      c.stopped = "during the rk4 reference (every run complete)";
+      no_reference("the comparison was stopped while its rk4 reference was refined");
+    }
   }
   say(detail::format("reference: %s (%.1f s)", reference_kind_name(c.reference.kind),
                      seconds_since(start)));
@@ -150,6 +183,18 @@ Comparison run_comparison(const scene::Scene& scene, const ComparisonOptions& op
       c.gravity.norm() > 0 ? Eigen::Vector3d(-c.gravity.normalized()) : Eigen::Vector3d::UnitZ();
   for (RunResult& r : c.runs) {
     if (contacts) record_contacts(scene, up, r);
+    if (c.reference.kind == ReferenceKind::none) {
+      // Every frame is kept (centre of mass, tracked particle, energy); its errors are not
+      // known, NaN here and empty fields in the outputs (report.hpp).
+      for (std::size_t f = 0; f < r.trajectory.x.size(); ++f) {
+        FrameMetrics m = measure(scene.model, c.norm, r.trajectory.x[f], r.trajectory.x[f],
+                                 r.trajectory.t[f], r.trajectory.energy[f]);
+        m.rms_error = m.max_error = NAN;
+        r.metrics.push_back(m);
+      }
+      r.final_rms_error = r.max_rms_error = NAN;
+      continue;
+    }
     const std::size_t frames = std::min(r.trajectory.x.size(), ref.x.size());
     for (std::size_t f = 0; f < frames; ++f) {
       r.metrics.push_back(measure(scene.model, c.norm, r.trajectory.x[f], ref.x[f],

@@ -30,13 +30,15 @@ const char* run_status_name(RunStatus status) {
       return "bbox-growth";
     case RunStatus::energy_rise:
       return "energy-rise";
+    case RunStatus::interrupted:
+      return "interrupted";
   }
   return "?";
 }
 
 std::optional<RunStatus> run_status_from_name(std::string_view name) {
   for (const RunStatus s : {RunStatus::ok, RunStatus::non_finite, RunStatus::out_of_bounds,
-                            RunStatus::bbox_growth, RunStatus::energy_rise})
+                            RunStatus::bbox_growth, RunStatus::energy_rise, RunStatus::interrupted})
     if (name == run_status_name(s)) return s;
   return std::nullopt;
 }

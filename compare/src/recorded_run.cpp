@@ -101,7 +101,8 @@ std::unique_ptr<Stepper> make_stepper(const scene::Scene& scene, const RunSpec& 
 }  // namespace
 
 RunResult record_run(const scene::Scene& scene, const RunSpec& spec, double h,
-                     const std::vector<std::int64_t>& steps, const BulletOptions& options) {
+                     const std::vector<std::int64_t>& steps, const BulletOptions& options,
+                     const StopRequest& stop) {
   RunResult r;
   r.spec = spec;
   r.dt = h;
@@ -123,14 +124,21 @@ RunResult record_run(const scene::Scene& scene, const RunSpec& spec, double h,
         break;
       }
     }
-    if (r.status == RunStatus::ok) push_frame(r.trajectory, run->observe(), run->energy());
+    if (r.status != RunStatus::ok) break;
+    push_frame(r.trajectory, run->observe(), run->energy());
+    if (stop && stop() && f + 1 < steps.size()) {
+      r.status = RunStatus::interrupted;
+      r.message = detail::format("stopped on request after step %lld of %lld (t = %.6g s)",
+                                 static_cast<long long>(done), static_cast<long long>(steps.back()),
+                                 static_cast<double>(done) * h);
+    }
   }
   r.steps = done;
   if (done > 0) r.wall_s_per_step_repeats.push_back(stepping / static_cast<double>(done));
   if (spec.engine == Engine::ressort) {
     const World& world = static_cast<const RessortStepper&>(*run).world();
     r.force_evaluations = world.force_evaluations();
-    if (r.status != RunStatus::ok) {
+    if (r.status != RunStatus::ok && r.status != RunStatus::interrupted) {
       // ressort's guard would have named the stable step: say it too, in its words.
       r.message +=
           "; " + stability_advice(spec.integrator, scene::scene_omega_max(scene, world), h);
@@ -153,10 +161,13 @@ RunResult record_run(const scene::Scene& scene, const RunSpec& spec, double h,
 }
 
 double time_run(const scene::Scene& scene, const RunSpec& spec, double h, std::int64_t steps,
-                const BulletOptions& options) {
+                const BulletOptions& options, const StopRequest& stop) {
   std::unique_ptr<Stepper> run = make_stepper(scene, spec, h, options);
   const Clock::time_point start = Clock::now();
-  for (std::int64_t n = 0; n < steps; ++n) run->step();
+  for (std::int64_t n = 0; n < steps; ++n) {
+    if (n % kStopPollSteps == 0) poll(stop);
+    run->step();
+  }
   return seconds_since(start) / static_cast<double>(steps);
 }
 

@@ -151,10 +151,11 @@ WorldSettings rk4_settings(const WorldSettings& settings, double h, std::int64_t
 }
 
 /// Steps `world` with its rk4 and samples it at `steps` × h (refine steps of the world per step
-/// of h), positions and energy read by `sample` (the world's own, or the scene's numbering).
+/// of h), positions and energy read by `sample` (the world's own, or the scene's numbering);
+/// `stop` polled after each frame.
 template <class Sample>
 Trajectory sample_rk4(World& world, std::int64_t refine, const std::vector<std::int64_t>& steps,
-                      double h, Sample sample) {
+                      double h, const StopRequest& stop, Sample sample) {
   Trajectory tr;
   std::int64_t done = 0;
   for (std::int64_t n : steps) {
@@ -166,6 +167,7 @@ Trajectory sample_rk4(World& world, std::int64_t refine, const std::vector<std::
     }
     tr.t.push_back(static_cast<double>(n) * h);  // the schedule's time (rk4 lands on it)
     sample(tr);
+    poll(stop);
   }
   return tr;
 }
@@ -173,18 +175,20 @@ Trajectory sample_rk4(World& world, std::int64_t refine, const std::vector<std::
 }  // namespace
 
 Trajectory rk4_trajectory(const Model& model, const State& initial, const WorldSettings& settings,
-                          double h, std::int64_t refine, const std::vector<std::int64_t>& steps) {
+                          double h, std::int64_t refine, const std::vector<std::int64_t>& steps,
+                          const StopRequest& stop) {
   World world(model, initial, rk4_settings(settings, h, refine));
-  return sample_rk4(world, refine, steps, h, [&](Trajectory& tr) {
+  return sample_rk4(world, refine, steps, h, stop, [&](Trajectory& tr) {
     tr.x.push_back(world.state().x);
     tr.energy.push_back(world.energy().total());
   });
 }
 
 Trajectory rk4_trajectory(const scene::Scene& scene, const WorldSettings& settings, double h,
-                          std::int64_t refine, const std::vector<std::int64_t>& steps) {
+                          std::int64_t refine, const std::vector<std::int64_t>& steps,
+                          const StopRequest& stop) {
   World world = scene::make_world(scene, rk4_settings(settings, h, refine));
-  return sample_rk4(world, refine, steps, h, [&](Trajectory& tr) {
+  return sample_rk4(world, refine, steps, h, stop, [&](Trajectory& tr) {
     tr.x.push_back(scene::scene_state(scene, world).x);
     tr.energy.push_back(scene::scene_energy(scene, world).total());
   });
@@ -278,12 +282,12 @@ WorldSettings probe_settings(const WorldSettings& settings) {
 Reference rk4_reference(const Model& model, const State& initial, const WorldSettings& settings,
                         double h, const std::vector<std::int64_t>& steps, const ErrorNorm& norm,
                         const std::function<double(const Trajectory&)>& smallest_error,
-                        std::int64_t max_refine, double budget) {
+                        std::int64_t max_refine, double budget, const StopRequest& stop) {
   const double omega = World(model, initial, probe_settings(settings)).omega_max();
   return refine_rk4(
       omega,
       [&](std::int64_t refine) {
-        return rk4_trajectory(model, initial, settings, h, refine, steps);
+        return rk4_trajectory(model, initial, settings, h, refine, steps, stop);
       },
       h, norm, smallest_error, max_refine, budget);
 }
@@ -291,11 +295,12 @@ Reference rk4_reference(const Model& model, const State& initial, const WorldSet
 Reference rk4_reference(const scene::Scene& scene, const WorldSettings& settings, double h,
                         const std::vector<std::int64_t>& steps, const ErrorNorm& norm,
                         const std::function<double(const Trajectory&)>& smallest_error,
-                        std::int64_t max_refine, double budget) {
+                        std::int64_t max_refine, double budget, const StopRequest& stop) {
   const World probe = scene::make_world(scene, probe_settings(settings));
   const double omega = scene::scene_omega_max(scene, probe);
   return refine_rk4(
-      omega, [&](std::int64_t refine) { return rk4_trajectory(scene, settings, h, refine, steps); },
+      omega,
+      [&](std::int64_t refine) { return rk4_trajectory(scene, settings, h, refine, steps, stop); },
       h, norm, smallest_error, max_refine, budget);
 }
 

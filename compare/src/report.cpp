@@ -29,6 +29,9 @@ std::string csv_row(std::initializer_list<std::string> fields) {
 
 std::string g17(double v) { return detail::format("%.17g", v); }
 
+/// An error column: empty when the error is not known (no reference), never "nan".
+std::string error_field(double v) { return std::isfinite(v) ? g17(v) : ""; }
+
 /// A number for the tables: 3 significant digits, "—" when not a number.
 std::string sci(double v) { return std::isfinite(v) ? detail::format("%.3g", v) : "—"; }
 
@@ -58,8 +61,8 @@ std::string frames_csv(const Comparison& c) {
                         const std::string& scheme, const std::vector<FrameMetrics>& frames) {
     for (std::size_t f = 0; f < frames.size(); ++f) {
       const FrameMetrics& m = frames[f];
-      out += csv_row({run, engine, scheme, std::to_string(f), g17(m.t), g17(m.rms_error),
-                      g17(m.max_error), g17(m.com.x()), g17(m.com.y()), g17(m.com.z()),
+      out += csv_row({run, engine, scheme, std::to_string(f), g17(m.t), error_field(m.rms_error),
+                      error_field(m.max_error), g17(m.com.x()), g17(m.com.y()), g17(m.com.z()),
                       g17(m.energy)});
     }
   };
@@ -73,8 +76,8 @@ std::string summary_csv(const Comparison& c) {
   std::string out = std::string(kSummaryHeader) + "\n";
   for (const RunResult& r : c.runs) {
     out += csv_row({r.spec.id(), r.spec.engine_name(), r.spec.scheme_name(), g17(r.dt),
-                    std::to_string(r.steps), g17(r.wall_s_per_step), g17(r.final_rms_error),
-                    g17(r.max_rms_error), run_status_name(r.status)});
+                    std::to_string(r.steps), g17(r.wall_s_per_step), error_field(r.final_rms_error),
+                    error_field(r.max_rms_error), run_status_name(r.status)});
   }
   return out;
 }
@@ -185,10 +188,12 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
   }
 
   // Plots.
-  std::string runs = "reference", error_runs;
+  const bool measured = c.reference.kind != ReferenceKind::none;
+  std::string runs = measured ? "reference" : "", error_runs;
   for (const RunResult& r : c.runs) {
     const std::string id = r.spec.id();
-    runs.append(" ").append(id);
+    if (!runs.empty()) runs.append(" ");
+    runs.append(id);
     if (!error_runs.empty()) error_runs.append(" ");
     error_runs.append(id);
   }
@@ -212,6 +217,7 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
         {"energy.gp", "energy.png", runs, "total energy, " + title, "Total energy against time"},
     };
     for (const Plot& p : plots) {
+      if (p.runs.empty() || (!measured && p.png == std::string("error.png"))) continue;
       const fs::path png = dir / p.png;
       const std::string error = run_gnuplot(dir, plots_dir / p.script,
                                             {{"datafile", fs::absolute(files.frames).string()},
@@ -237,6 +243,16 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
       "and is sampled at %zu frames (%g per simulated second).\n\n",
       c.source.string().c_str(), c.particles, c.springs, c.dt, c.duration,
       static_cast<long long>(std::llround(c.duration / c.dt)), c.frame_steps.size(), c.frame_rate);
+  if (!c.stopped.empty()) {
+    md << "**Stopped early**, " << c.stopped
+       << " (asked to stop: SIGINT or SIGTERM). The runs below are complete up to their last "
+          "frame; an interrupted run is counted up to there";
+    if (!c.not_run.empty()) {
+      md << "; not run:";
+      for (const RunSpec& r : c.not_run) md << " " << r.id();
+    }
+    md << ".\n\n";
+  }
   md << "**Reference** (" << reference_kind_name(c.reference.kind)
      << "): " << c.reference.description << ".\n\n";
   md << detail::format(
@@ -253,7 +269,8 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
   const RunResult* fastest = nullptr;
   for (const RunResult& r : c.runs) {
     const bool qualitative = r.spec.engine == Engine::bullet && is_qualitative(r.spec.bullet);
-    const bool ok = r.status == RunStatus::ok;
+    // An interrupted run's errors are those of its frames; a failed run's are not reported.
+    const bool ok = r.status == RunStatus::ok || r.status == RunStatus::interrupted;
     md << "| " << r.spec.id() << " | " << r.spec.engine_name() << " | " << r.spec.scheme_name()
        << (qualitative ? " (qualitative)" : "") << " | "
        << (ok ? sci(r.final_rms_error) : "— (failed)") << " | "
@@ -266,7 +283,7 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
     if (!fastest || r.wall_s_per_step < fastest->wall_s_per_step) fastest = &r;
   }
   md << "\n";
-  if (most_accurate) {
+  if (most_accurate && measured) {
     md << "Most accurate run that finished (smallest max RMS error): **" << most_accurate->spec.id()
        << "** (" << sci(most_accurate->max_rms_error) << "). Fastest: **" << fastest->spec.id()
        << "** (" << per_step(fastest->wall_s_per_step)
@@ -321,11 +338,14 @@ ReportFiles write_report(const Comparison& c, const fs::path& dir, const fs::pat
   if (c.classic) md << "Classic world calibration: " << c.classic->description << ".\n\n";
 
   bool any_failure = false;
-  for (const RunResult& r : c.runs) any_failure = any_failure || r.status != RunStatus::ok;
+  const auto failed = [](const RunResult& r) {
+    return r.status != RunStatus::ok && r.status != RunStatus::interrupted;
+  };
+  for (const RunResult& r : c.runs) any_failure = any_failure || failed(r);
   if (any_failure) {
     md << "## Failures\n\n";
     for (const RunResult& r : c.runs) {
-      if (r.status == RunStatus::ok) continue;
+      if (!failed(r)) continue;
       md << "- " << r.spec.id() << ": " << run_status_name(r.status) << ": " << r.message << "\n";
     }
     md << "\nA Bullet run is stopped at the first step whose state is not finite, whose "

@@ -78,10 +78,10 @@ SweepReference rk4_sweep_reference(const scene::Scene& scene, const SweepOptions
   const std::int64_t finest = power_of_two(options.halvings + 6);  // dt_max / 2^halvings / 64
   // Start at dt_max / 2, or finer where rk4 is unstable at the initial ω_max (0.9 of its limit).
   std::int64_t refine = first_refinement(scene, h, finest);
-  Trajectory coarse = rk4_trajectory(scene, scene.settings, h, refine, frames);
+  Trajectory coarse = rk4_trajectory(scene, scene.settings, h, refine, frames, options.stop);
   double previous_change = INFINITY;
   for (;;) {
-    Trajectory fine = rk4_trajectory(scene, scene.settings, h, 2 * refine, frames);
+    Trajectory fine = rk4_trajectory(scene, scene.settings, h, 2 * refine, frames, options.stop);
     const bool complete = coarse.failure.empty() && fine.failure.empty();
     double change = 0.0;
     if (complete)
@@ -173,9 +173,10 @@ class EventLocator {
 constexpr int kEventDepth = 10;
 
 /// rk4 at h / refine, its contact events located (EventLocator, to h / refine / 2^kEventDepth),
-/// sampled at `frames` × h in the scene's numbering.
+/// sampled at `frames` × h in the scene's numbering; `stop` polled after each frame.
 Trajectory located_rk4_trajectory(const scene::Scene& scene, double h, std::int64_t refine,
-                                  const std::vector<std::int64_t>& frames) {
+                                  const std::vector<std::int64_t>& frames,
+                                  const StopRequest& stop) {
   WorldSettings settings = scene.settings;
   settings.integrator = Integrator::rk4;
   settings.dt = h / static_cast<double>(refine);
@@ -193,6 +194,7 @@ Trajectory located_rk4_trajectory(const scene::Scene& scene, double h, std::int6
     tr.t.push_back(static_cast<double>(frame) * h);
     tr.x.push_back(scene::scene_state(scene, world).x);
     tr.energy.push_back(scene::scene_energy(scene, world).total());
+    poll(stop);
   }
   return tr;
 }
@@ -251,7 +253,7 @@ SweepReference contact_sweep_reference(const scene::Scene& scene, const SweepOpt
   const std::int64_t finest = power_of_two(options.halvings + 6);  // dt_max / 2^halvings / 64
   std::int64_t refine = first_refinement(scene, h, finest);
   std::vector<Trajectory> r;  // the last three members of the sequence, the finest last
-  r.push_back(located_rk4_trajectory(scene, h, refine, frames));
+  r.push_back(located_rk4_trajectory(scene, h, refine, frames, options.stop));
   struct Candidate {
     Trajectory trajectory;
     double bound = INFINITY;  // RMS / D, max over frames
@@ -265,7 +267,7 @@ SweepReference contact_sweep_reference(const scene::Scene& scene, const SweepOpt
   ref.kind = ReferenceKind::rk4;
   for (;;) {
     refine *= 2;
-    r.push_back(located_rk4_trajectory(scene, h, refine, frames));
+    r.push_back(located_rk4_trajectory(scene, h, refine, frames, options.stop));
     if (r.size() > 3) r.erase(r.begin());
     const Trajectory &coarse = r[r.size() - 2], &fine = r.back();
     if (!coarse.failure.empty() || !fine.failure.empty()) {
@@ -345,14 +347,15 @@ Outcome run_job(const scene::Scene& scene, const SweepOptions& options, const Sw
       bullet.classic_stiffness_scale = calibrate_classic(scene, h, options.bullet).scale;
   }
   Outcome o;
-  o.run = record_run(scene, job.spec, h, steps, bullet);
+  o.run = record_run(scene, job.spec, h, steps, bullet, options.stop);
+  if (o.run.status == RunStatus::interrupted) throw Stopped{};  // a point needs the whole run
   // The recorded run is the warm-up; the repeats time the simulation alone. A failed run is not
   // plotted: its recorded time is kept without repeats.
   double per_step = o.run.wall_s_per_step_repeats.empty() ? 0.0 : o.run.wall_s_per_step_repeats[0];
   if (o.run.status == RunStatus::ok && o.run.steps > 0) {
     std::vector<double> repeats;
     for (int r = 0; r < options.repeats; ++r)
-      repeats.push_back(time_run(scene, job.spec, h, o.run.steps, bullet));
+      repeats.push_back(time_run(scene, job.spec, h, o.run.steps, bullet, options.stop));
     per_step = median(repeats);
   }
   o.wall_s = per_step * static_cast<double>(o.run.steps);
@@ -436,7 +439,7 @@ bool parse_sweep_status(std::string_view text, SweepPoint& p) {
   const std::size_t code = text.rfind("): ");
   if (text.substr(0, unstable.size()) != unstable || code == std::string_view::npos) return false;
   const std::optional<RunStatus> failure = run_status_from_name(text.substr(code + 3));
-  if (!failure || *failure == RunStatus::ok) return false;
+  if (!failure || *failure == RunStatus::ok || *failure == RunStatus::interrupted) return false;
   SweepPoint q = p;
   q.status = SweepStatus::unstable;
   q.failure = *failure;
@@ -536,15 +539,23 @@ Sweep run_sweep(const scene::Scene& scene, const SweepOptions& options) {
   };
 
   std::vector<Outcome> outcomes(jobs.size());
+  std::vector<char> finished(jobs.size(), 0);  // written by the job's thread, read after join
+  bool reference_finished = false;
+  std::atomic<bool> stopped{false};
   std::atomic<std::size_t> next{0};
   std::mutex report;
   double done = 0.0;
   std::exception_ptr failure;
   const auto worker = [&] {
     for (std::size_t task = next++; task <= jobs.size(); task = next++) {
+      if (stopped || (options.stop && options.stop())) {
+        stopped = true;  // this task and the next are left undone
+        continue;
+      }
       try {
         if (task == 0) {
           compute_reference();
+          reference_finished = true;
           const std::lock_guard<std::mutex> lock(report);
           done += reference_cost;
           if (options.progress) options.progress(done, total);
@@ -552,9 +563,12 @@ Sweep run_sweep(const scene::Scene& scene, const SweepOptions& options) {
         }
         const std::size_t j = order[task - 1];
         outcomes[j] = run_job(scene, options, jobs[j], frames);
+        finished[j] = 1;
         const std::lock_guard<std::mutex> lock(report);
         done += cost[j];
         if (options.progress) options.progress(done, total);
+      } catch (const Stopped&) {
+        stopped = true;
       } catch (...) {
         const std::lock_guard<std::mutex> lock(report);
         if (!failure) failure = std::current_exception();
@@ -570,9 +584,23 @@ Sweep run_sweep(const scene::Scene& scene, const SweepOptions& options) {
   const double scale = guard_energy_scale(scene.model, scene.initial);
   const double energy_scale = scale > 0.0 ? scale : 1.0;  // 1 J for a scene without energy
   const double roundoff = std::numeric_limits<double>::epsilon() * position_scale(scene, norm);
-  for (std::size_t j = 0; j < jobs.size(); ++j)
+  if (!reference_finished) {
+    sweep.reference = SweepReference{};
+    sweep.reference.description =
+        "not computed: the sweep was stopped before its reference was finished; errors are not "
+        "measured";
+    ref = Trajectory{};
+  }
+  std::size_t runs = 0;
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    if (!finished[j]) continue;
+    ++runs;
     sweep.points.push_back(
         score(scene, jobs[j], outcomes[j], sweep.reference, ref, norm, energy_scale, roundoff));
+  }
+  if (stopped)
+    sweep.stopped = detail::format("after %zu of %zu runs, the reference %s", runs, jobs.size(),
+                                   reference_finished ? "finished" : "not finished");
   return sweep;
 }
 

@@ -110,6 +110,7 @@ std::string run_info_json(const Sweep& s, const SweepProvenance& p) {
     }
     out += "  ],\n";
   }
+  if (!s.stopped.empty()) out += "  \"stopped\": " + json("stopped early " + s.stopped) + ",\n";
   out += "  \"elapsed_s\": " + json(p.elapsed_s) + "\n}\n";
   return out;
 }
@@ -348,6 +349,12 @@ Sweep merge_sweeps(const std::vector<fs::path>& dirs, SweepProvenance& provenanc
     if (at == std::string::npos ||
         std::sscanf(s.run_info.c_str() + at + key.size(), "%d/%d", &s.index, &s.count) != 2)
       throw std::invalid_argument(info.string() + ": no \"shard\": \"I/N\" entry");
+    // A shard stopped early lacks points that a count per shard cannot always tell.
+    if (s.run_info.find("\n  \"stopped\": ") != std::string::npos)
+      throw std::invalid_argument(
+          detail::format("%s: shard %d/%d was stopped early (SIGINT or SIGTERM; its run_info.json "
+                         "says \"stopped\"): run it again before merging",
+                         dir.string().c_str(), s.index, s.count));
     const std::string duration_key = "\"duration_s\": ";
     if (const std::size_t d = s.run_info.find(duration_key); d != std::string::npos)
       s.duration = std::strtod(s.run_info.c_str() + d + duration_key.size(), nullptr);

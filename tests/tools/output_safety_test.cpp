@@ -421,40 +421,75 @@ TEST_F(OutputSafety, SigtermStopsStabilityAfterTheCurrentIntegrator) {
   EXPECT_LT(rows, 10u);  // not every integrator
 }
 
-TEST_F(OutputSafety, SigintDuringACompareOrSweepKeepsThePreviousOutputs) {
+/// The last line of a process's stderr (a sweep's progress lines come before it).
+std::string last_line(const std::string& err) {
+  const std::size_t last = err.rfind('\n', err.size() - 2);
+  return err.substr(last == std::string::npos ? 0 : last + 1);
+}
+
+TEST_F(OutputSafety, SigintOrSigtermStopsACompareOrSweepWithWhatItFinished) {
+  // compare with SIGINT, sweep with SIGTERM: 2e6 steps per run, two schemes, so the signal
+  // (100 ms after the start) arrives during the first run and the study stops within a frame.
   for (const std::string command : {"compare", "sweep"}) {
     SCOPED_TRACE(command);
+    const bool compare = command == "compare";
+    const int signal = compare ? SIGINT : SIGTERM;
+    const std::string name = compare ? "SIGINT" : "SIGTERM";
     std::vector<std::string> args = {
-        command,     oscillator, "--integrators", "semi-implicit-euler",
-        "--repeats", "1",        "--out",         "o_" + command};
-    if (command == "compare") args.insert(args.end(), {"--bullet", "none"});
-    Child before(args, work(), log("before"));
-    ASSERT_EQ(before.wait(), 0) << before.err();
-    const std::optional<Manifest> previous = read_manifest(work() / ("o_" + command));
-    ASSERT_TRUE(previous);
-    // A long one: 2e6 steps.
-    args.insert(args.end(), {"--set", "/dt=1e-5", "--set", "/duration=20"});
-    if (command == "sweep") args.insert(args.end(), {"--halvings", "0"});
+        command,     oscillator, "--integrators", "semi-implicit-euler,rk4",
+        "--repeats", "1",        "--out",         "o_" + command,
+        "--set",     "/dt=1e-5", "--set",         "/duration=20"};
+    if (compare) args.insert(args.end(), {"--bullet", "none"});
+    if (!compare) args.insert(args.end(), {"--halvings", "1", "--threads", "1"});
     Child run(args, work(), log(command));
     ASSERT_TRUE(run.wait_for_output("ressort " + command + ": ")) << run.err();
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    run.signal(SIGINT);
-    EXPECT_EQ(run.wait(), 130) << run.err();
+    run.signal(signal);
+    EXPECT_EQ(run.wait(), compare ? 130 : 143) << run.err();
     EXPECT_LT(run.seconds(), 10.0);
-    // The last line (a sweep's progress lines come before it).
-    const std::string err = run.err();
-    const std::size_t last = err.rfind('\n', err.size() - 2);
-    EXPECT_EQ(err.substr(last == std::string::npos ? 0 : last + 1)
-                  .rfind("ressort: interrupted by SIGINT during the " +
-                             std::string(command == "compare" ? "comparison" : "sweep") +
-                             ": nothing written",
-                         0),
-              0u)
-        << err;
-    const std::optional<Manifest> now = expect_one_complete_set(work() / ("o_" + command), command);
-    ASSERT_TRUE(now);
-    EXPECT_EQ(now->run, previous->run);
+    const std::string expected = compare ? "ressort: interrupted by SIGINT during the run of "
+                                         : "ressort: interrupted by SIGTERM after ";
+    EXPECT_EQ(last_line(run.err()).rfind(expected, 0), 0u) << run.err();
+    const std::optional<Manifest> m = expect_one_complete_set(work() / ("o_" + command), command);
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->status.rfind("interrupted by " + name + " ", 0), 0u) << m->status;
+    const fs::path dir = work() / ("o_" + command);
+    if (compare) {
+      // The first run cut at a frame, the second not run; the exact reference still measures it.
+      const std::string summary = read_text(dir / "summary.csv");
+      EXPECT_EQ(line_count(summary), 2u) << summary;
+      EXPECT_NE(summary.find(",interrupted\n"), std::string::npos) << summary;
+      const std::string report = read_text(dir / "report.md");
+      EXPECT_NE(report.find("**Stopped early**, during the run of ressort:semi-implicit-euler"),
+                std::string::npos);
+      EXPECT_NE(report.find("not run: ressort:rk4"), std::string::npos);
+      EXPECT_EQ(read_text(dir / "frames.csv").find("nan"), std::string::npos);
+    } else {
+      // 4 runs, not all finished: the rows are the runs that did, as run_info.json says.
+      const std::size_t rows = lines_of(dir / "work_precision.csv") - 1;
+      EXPECT_LT(rows, 4u);
+      EXPECT_NE(
+          read_text(dir / "run_info.json")
+              .find("\"stopped\": \"stopped early after " + std::to_string(rows) + " of 4 runs"),
+          std::string::npos);
+    }
   }
+}
+
+TEST_F(OutputSafety, ASweepShardStoppedEarlyIsNotMerged) {
+  Child shard(
+      {"sweep", oscillator, "--integrators", "semi-implicit-euler", "--repeats", "1", "--halvings",
+       "0", "--shard", "1/1", "--out", "shard", "--set", "/dt=1e-5", "--set", "/duration=20"},
+      work(), log("shard"));
+  ASSERT_TRUE(shard.wait_for_output("ressort sweep: ")) << shard.err();
+  shard.signal(SIGINT);
+  ASSERT_EQ(shard.wait(), 130) << shard.err();
+  Child merge({"sweep", "--merge", "shard", "--out", "merged"}, work(), log("merge"));
+  EXPECT_EQ(merge.wait(), 2) << merge.err();
+  EXPECT_EQ(merge.err(),
+            "ressort: error: shard: shard 1/1 was stopped early (SIGINT or SIGTERM; its "
+            "run_info.json says \"stopped\"): run it again before merging\n");
+  EXPECT_FALSE(fs::exists(work() / "merged"));
 }
 
 TEST_F(OutputSafety, FileSizeLimitIsReportedAtOnceWithItsCause) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <new>
@@ -98,19 +99,19 @@ int compare_command(const CompareOptions& options) {
   fmt::print("ressort compare: {} ({}), h = {:g} s, {:g} s\n", scene->name, scene->source.string(),
              scene->settings.dt, scene->duration);
   std::fflush(stdout);
-  std::optional<compare::Comparison> comparison;
-  {
-    // The runs are stepped inside ressort::compare, which has no stop between frames: a SIGINT
-    // or SIGTERM now ends the process, the previous outputs untouched (interrupt.hpp).
-    const ExitOnInterrupt stop_on_signal("the comparison");
-    comparison = compare::run_comparison(*scene, settings);
-  }
-  const compare::Comparison& result = *comparison;
+  // SIGINT and SIGTERM stop the comparison after the current frame; what it finished is written
+  // (interrupt.hpp only records the signal).
+  settings.stop = [] { return interrupt_signal() != 0; };
+  const compare::Comparison result = compare::run_comparison(*scene, settings);
+  const int interrupted = result.stopped.empty() ? 0 : interrupt_signal();
+  const std::string interruption =
+      interrupted == 0 ? "" : fmt::format("by {} {}", signal_name(interrupted), result.stopped);
 
   // All files appear together, replacing the previous set (output_set.hpp).
   compare::ReportFiles files;
   try {
-    files = write_report_set(result, out);
+    files = write_report_set(result, out,
+                             interrupted == 0 ? "complete" : "interrupted " + interruption);
   } catch (const std::bad_alloc&) {
     throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
@@ -121,9 +122,16 @@ int compare_command(const CompareOptions& options) {
   fmt::print("\n{:<36} {:>12} {:>12} {:>12}  {}\n", "run", "final err/D", "max err/D", "time/step",
              "status");
   for (const compare::RunResult& r : result.runs) {
+    const auto error = [](double e) {
+      return std::isfinite(e) ? fmt::format("{:.3g}", e) : std::string("-");
+    };
     if (r.status == compare::RunStatus::ok) {
-      fmt::print("{:<36} {:>12.3g} {:>12.3g} {:>12}  ok\n", r.spec.id(), r.final_rms_error,
-                 r.max_rms_error, per_step(r.wall_s_per_step));
+      fmt::print("{:<36} {:>12} {:>12} {:>12}  ok\n", r.spec.id(), error(r.final_rms_error),
+                 error(r.max_rms_error), per_step(r.wall_s_per_step));
+    } else if (r.status == compare::RunStatus::interrupted) {
+      fmt::print("{:<36} {:>12} {:>12} {:>12}  interrupted after step {} of {}\n", r.spec.id(),
+                 error(r.final_rms_error), error(r.max_rms_error), per_step(r.wall_s_per_step),
+                 r.steps, r.planned_steps);
     } else {
       fmt::print("{:<36} {:>12} {:>12} {:>12}  {} at step {}\n", r.spec.id(), "-", "-",
                  per_step(r.wall_s_per_step), compare::run_status_name(r.status), r.steps);
@@ -149,6 +157,15 @@ int compare_command(const CompareOptions& options) {
   if (!files.contacts.empty()) fmt::print("            {}\n", files.contacts.string());
   for (const auto& p : files.plots) fmt::print("            {}\n", p.string());
   fmt::print("report      {}\n", files.report.string());
+  if (interrupted != 0) {
+    for (const compare::RunSpec& r : result.not_run) fmt::print("not run     {}\n", r.id());
+    fmt::print("interrupted {}\n", interruption);
+    std::fflush(stdout);
+    std::cerr << fmt::format(
+        "ressort: interrupted {}: wrote complete outputs of what was done in {}\n", interruption,
+        out.string());
+    return interrupted_exit_code(interrupted);
+  }
   return exit_ok;
 }
 

@@ -1,14 +1,9 @@
 #include "interrupt.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 #include <csignal>
-#include <cstdio>
-#include <cstdlib>
-#include <thread>
 
 namespace ressort::cli {
 
@@ -51,27 +46,5 @@ std::string signal_name(int signal) {
 }
 
 int interrupted_exit_code(int signal) { return 128 + signal; }
-
-ExitOnInterrupt::ExitOnInterrupt(std::string what) {
-  watcher_ = std::thread([this, what = std::move(what)] {
-    while (!stop_.load()) {
-      if (const int signal = interrupt_signal(); signal != 0) {
-        std::fflush(stdout);
-        std::fprintf(stderr,
-                     "ressort: interrupted by %s during %s: nothing written (it cannot stop "
-                     "between frames and keep its runs); the previous outputs are unchanged\n",
-                     signal_name(signal).c_str(), what.c_str());
-        std::fflush(stderr);
-        std::_Exit(interrupted_exit_code(signal));
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-  });
-}
-
-ExitOnInterrupt::~ExitOnInterrupt() {
-  stop_.store(true);
-  watcher_.join();
-}
 
 }  // namespace ressort::cli

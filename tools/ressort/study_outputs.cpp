@@ -32,13 +32,14 @@ namespace {
 
 }  // namespace
 
-compare::ReportFiles write_report_set(const compare::Comparison& comparison, const fs::path& dir) {
+compare::ReportFiles write_report_set(const compare::Comparison& comparison, const fs::path& dir,
+                                      const std::string& status) {
   OutputSet set(dir, "compare");
   compare::ReportFiles files;
   try {
     errno = 0;
     files = compare::write_report(comparison, set.staging(), plots_dir());
-    set.commit();
+    set.commit(status);
   } catch (...) {
     rethrow_with_cause(set, errno);
   }
@@ -52,13 +53,13 @@ compare::ReportFiles write_report_set(const compare::Comparison& comparison, con
 
 compare::SweepFiles write_sweep_set(const compare::Sweep& sweep,
                                     const compare::SweepProvenance& provenance, const fs::path& dir,
-                                    const char* command) {
+                                    const char* command, const std::string& status) {
   OutputSet set(dir, command);
   compare::SweepFiles files;
   try {
     errno = 0;
     files = compare::write_sweep(sweep, provenance, set.staging(), plots_dir());
-    set.commit();
+    set.commit(status);
   } catch (...) {
     rethrow_with_cause(set, errno);
   }

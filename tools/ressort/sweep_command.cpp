@@ -316,22 +316,35 @@ int sweep_command(const SweepCommandOptions& options) {
       settings.shards > 1 ? fmt::format(", shard {}/{}", settings.shard, settings.shards) : "");
   std::fflush(stdout);
   const Clock::time_point start = Clock::now();
+  // SIGINT and SIGTERM stop the sweep at the next frame; the finished runs are written
+  // (interrupt.hpp only records the signal).
+  settings.stop = [] { return interrupt_signal() != 0; };
   compare::Sweep sweep;
   try {
-    const ExitOnInterrupt stop_on_signal("the sweep");  // no stop between frames in there
     sweep = compare::run_sweep(*scene, settings);
   } catch (const std::invalid_argument& e) {
     return error(exit_bad_input, e.what());
   }
+  const int interrupted = sweep.stopped.empty() ? 0 : interrupt_signal();
+  const std::string interruption =
+      interrupted == 0 ? "" : fmt::format("by {} {}", signal_name(interrupted), sweep.stopped);
   provenance.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   fmt::print("reference: {}\n", sweep.reference.description);
   try {
-    print_outputs(write_sweep_set(sweep, provenance, *out, "sweep"));
+    print_outputs(write_sweep_set(sweep, provenance, *out, "sweep",
+                                  interrupted == 0 ? "complete" : "interrupted " + interruption));
   } catch (const std::bad_alloc&) {
     throw;  // "out of memory", exit 1: main.cpp
   } catch (const std::exception& e) {
     return error(exit_io_error,
                  fmt::format("cannot write the outputs in {}: {}", out->string(), e.what()));
+  }
+  if (interrupted != 0) {
+    fmt::print("interrupted {}: work_precision.csv holds those\n", interruption);
+    std::fflush(stdout);
+    std::cerr << fmt::format("ressort: interrupted {}: wrote complete outputs for them in {}\n",
+                             interruption, out->string());
+    return interrupted_exit_code(interrupted);
   }
   if (settings.shards > 1)
     fmt::print("shard {}/{}: join the shards with ressort sweep --merge DIR... --out DIR\n",

@@ -17,6 +17,7 @@
 #include "ressort/compare/recorded_run.hpp"
 #include "ressort/compare/reference.hpp"
 #include "ressort/compare/run_spec.hpp"
+#include "ressort/compare/stop.hpp"
 #include "ressort/scene/scene.hpp"
 
 namespace ressort::compare {
@@ -37,6 +38,11 @@ struct ComparisonOptions {
   double reference_budget = 30.0;           ///< wall time the rk4 reference may take, s
   /// Called with one line as each stage ends (progress on the command line); may be empty.
   std::function<void(const std::string&)> progress;
+  /// Polled between frames (stop.hpp). Once it answers true, the run in progress ends at its
+  /// last frame (status interrupted; a timing repeat is dropped), the runs after it are not
+  /// run, and the rk4 reference is not computed (an exact one still is, it costs nothing):
+  /// Comparison::stopped says where.
+  StopRequest stop;
 };
 
 /// A finished comparison.
@@ -62,6 +68,10 @@ struct Comparison {
   int threads = 1;             ///< force-pass threads of ressort's runs (WorldSettings::threads)
   int repeats = 0;             ///< timing repeats asked for (ComparisonOptions::repeats)
   double timing_budget = 0.0;  ///< s (ComparisonOptions::timing_budget)
+  /// Empty when the comparison ran to its end; else where ComparisonOptions::stop stopped it,
+  /// e.g. "during the run of semi-implicit-euler, after step 1200 of 4000 (t = 0.3 s)".
+  std::string stopped;
+  std::vector<RunSpec> not_run;  ///< the runs not started because of the stop, in order
 };
 
 /// Runs the comparison. Never throws for a run that fails numerically (its status says so).

@@ -20,17 +20,19 @@
 
 namespace ressort::compare {
 
-/// How a run ended: ok, or the first failure a FailureMonitor saw (both engines alike).
+/// How a run ended: ok, the first failure a FailureMonitor saw (both engines alike), or stopped
+/// early on request (stop.hpp).
 enum class RunStatus {
   ok,             ///< every step passed
   non_finite,     ///< a position or velocity became NaN or infinite
   out_of_bounds,  ///< a coordinate exceeded GuardSettings::max_coordinate
   bbox_growth,    ///< the bounding-box diagonal grew past 10 × max(D(0), 1 m)
   energy_rise,    ///< the total energy rose past the bound of ressort's guard
+  interrupted,    ///< stopped after a frame by a StopRequest: not a failure, only cut short
 };
 
-/// The code written in outputs: "ok", "non-finite", "out-of-bounds", "bbox-growth" or
-/// "energy-rise".
+/// The code written in outputs: "ok", "non-finite", "out-of-bounds", "bbox-growth",
+/// "energy-rise" or "interrupted".
 const char* run_status_name(RunStatus status);
 
 /// The status whose run_status_name() is `name`, if any.

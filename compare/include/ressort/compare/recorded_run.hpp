@@ -14,6 +14,7 @@
 #include "ressort/compare/metrics.hpp"
 #include "ressort/compare/reference.hpp"
 #include "ressort/compare/run_spec.hpp"
+#include "ressort/compare/stop.hpp"
 #include "ressort/scene/scene.hpp"
 
 namespace ressort::compare {
@@ -36,8 +37,9 @@ struct RunResult {
   std::optional<std::int64_t> force_evaluations;
   Trajectory trajectory;              ///< sampled frames (up to a failure)
   std::vector<FrameMetrics> metrics;  ///< per frame, against the reference
-  double final_rms_error = 0.0;       ///< rms_error of the last frame sampled
-  double max_rms_error = 0.0;         ///< largest rms_error over the frames sampled
+  /// rms_error of the last frame sampled; NaN when there is no reference (ReferenceKind::none)
+  double final_rms_error = 0.0;
+  double max_rms_error = 0.0;  ///< largest rms_error over the frames sampled; NaN as above
   /// Scenes whose bodies collide (scene::bodies_collide), filled by run_comparison(): the
   /// intersecting pairs of the bodies' drawn triangles at each sampled frame, counted by the
   /// independent exact test (intersections.hpp; compare/README.md §14). Empty otherwise.
@@ -53,13 +55,20 @@ struct RunResult {
 /// Each step() call is timed alone; their mean is the first entry of wall_s_per_step_repeats.
 /// Fills spec, dt, steps, status, message, solver, force_evaluations and trajectory; leaves the
 /// metrics to the caller. `options` carries Bullet's settings (classic stiffness scale
-/// included).
+/// included). `stop` is polled after each recorded frame: once it answers true the run ends
+/// there, status RunStatus::interrupted, its trajectory complete up to that frame.
 RunResult record_run(const scene::Scene& scene, const RunSpec& spec, double h,
-                     const std::vector<std::int64_t>& steps, const BulletOptions& options);
+                     const std::vector<std::int64_t>& steps, const BulletOptions& options,
+                     const StopRequest& stop = {});
 
 /// A timing repeat: `steps` steps of `spec` at h from the initial state with nothing else (no
-/// sampling, no checks), s per step.
+/// sampling, no checks), s per step. Polls `stop` every kStopPollSteps steps and throws
+/// Stopped when it answers true.
 double time_run(const scene::Scene& scene, const RunSpec& spec, double h, std::int64_t steps,
-                const BulletOptions& options);
+                const BulletOptions& options, const StopRequest& stop = {});
+
+/// Steps between two polls of a timing repeat's StopRequest: its cost (an atomic load behind a
+/// std::function, a few ns) is then under 1% of even a two-particle step.
+inline constexpr std::int64_t kStopPollSteps = 16;
 
 }  // namespace ressort::compare

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ressort/compare/metrics.hpp"
+#include "ressort/compare/stop.hpp"
 #include "ressort/model.hpp"
 #include "ressort/scene/scene.hpp"
 #include "ressort/state.hpp"
@@ -49,15 +50,18 @@ Trajectory sample_analytic(const AnalyticSolution& solution, const Model& model,
                            const std::vector<std::int64_t>& steps, double h);
 
 /// ressort's rk4 with step h / `refine` (refine ≥ 1), sampled at `steps` × h. `settings` gives
-/// the guard and solver; the integrator and step are replaced.
+/// the guard and solver; the integrator and step are replaced. `stop` is polled after each
+/// frame (Stopped is thrown when it answers true).
 Trajectory rk4_trajectory(const Model& model, const State& initial, const WorldSettings& settings,
-                          double h, std::int64_t refine, const std::vector<std::int64_t>& steps);
+                          double h, std::int64_t refine, const std::vector<std::int64_t>& steps,
+                          const StopRequest& stop = {});
 
 /// The same for a scene, in its world (scene::make_world: its bodies and their contacts),
 /// sampled in the scene's numbering; for a scene of one body without collisions, the Model
 /// overload on scene.model and scene.initial, bit for bit.
 Trajectory rk4_trajectory(const scene::Scene& scene, const WorldSettings& settings, double h,
-                          std::int64_t refine, const std::vector<std::int64_t>& steps);
+                          std::int64_t refine, const std::vector<std::int64_t>& steps,
+                          const StopRequest& stop = {});
 
 /// What a reference is.
 enum class ReferenceKind {
@@ -88,16 +92,19 @@ struct Reference {
 /// to `max_refine` (a power of two). `smallest_error(candidate)` returns the smallest run error
 /// against a candidate reference. A halving change below 1e-13 of D is round-off and accepted.
 /// No refinement is started that would take the total past `budget` seconds of wall time; the
-/// description then says the reference did not converge.
+/// description then says the reference did not converge. Its runs poll `stop` after each frame
+/// and throw Stopped when it answers true.
 Reference rk4_reference(const Model& model, const State& initial, const WorldSettings& settings,
                         double h, const std::vector<std::int64_t>& steps, const ErrorNorm& norm,
                         const std::function<double(const Trajectory&)>& smallest_error,
-                        std::int64_t max_refine = 256, double budget = 30.0);
+                        std::int64_t max_refine = 256, double budget = 30.0,
+                        const StopRequest& stop = {});
 
 /// The same for a scene, in its world (scene::make_world), ω_max the largest of its bodies'.
 Reference rk4_reference(const scene::Scene& scene, const WorldSettings& settings, double h,
                         const std::vector<std::int64_t>& steps, const ErrorNorm& norm,
                         const std::function<double(const Trajectory&)>& smallest_error,
-                        std::int64_t max_refine = 256, double budget = 30.0);
+                        std::int64_t max_refine = 256, double budget = 30.0,
+                        const StopRequest& stop = {});
 
 }  // namespace ressort::compare

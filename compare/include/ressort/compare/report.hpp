@@ -13,11 +13,12 @@
 namespace ressort::compare {
 
 /// Header of frames.csv: one row per run per frame (the reference's rows have run "reference").
-/// rms_error and max_error are relative to the bounding-box diagonal (dimensionless), t in s,
-/// com in m, energy in J.
+/// rms_error and max_error are relative to the bounding-box diagonal (dimensionless; empty
+/// when there is no reference, ReferenceKind::none), t in s, com in m, energy in J.
 inline constexpr std::string_view kFramesHeader =
     "run,engine,integrator,frame,t,rms_error,max_error,com_x,com_y,com_z,energy";
-/// Header of summary.csv: one row per run; dt and wall_s_per_step in s, errors dimensionless.
+/// Header of summary.csv: one row per run; dt and wall_s_per_step in s, errors dimensionless
+/// (empty without a reference).
 inline constexpr std::string_view kSummaryHeader =
     "run,engine,integrator,dt,steps,wall_s_per_step,final_rms_error,max_rms_error,status";
 /// Header of tracked.csv: the tracked particle's position per run per frame, m.

@@ -14,6 +14,7 @@
 #include "ressort/compare/failure_monitor.hpp"
 #include "ressort/compare/reference.hpp"
 #include "ressort/compare/run_spec.hpp"
+#include "ressort/compare/stop.hpp"
 #include "ressort/scene/scene.hpp"
 
 namespace ressort::compare {
@@ -46,6 +47,11 @@ struct SweepOptions {
   /// Called after each finished run with (work done, total work) in arbitrary units,
   /// from whichever thread finished it (calls are serialized).
   std::function<void(double done, double total)> progress;
+  /// Polled between frames (stop.hpp), from every thread. Once it answers true no run starts,
+  /// the runs in progress are dropped at their next frame (a point needs the whole run), and
+  /// the reference, unless finished, is not: Sweep::stopped says so and the finished runs are
+  /// its points.
+  StopRequest stop;
 };
 
 /// One job of the sweep: a scheme at a step.
@@ -121,9 +127,13 @@ struct Sweep {
   int repeats = 0;
   int threads = 1;
   int shard = 1, shards = 1;
-  std::size_t frames = 0;          ///< frames per run at which errors are measured
-  SweepReference reference;        ///< what errors are measured against
-  std::vector<SweepPoint> points;  ///< this shard's jobs, in job order
+  std::size_t frames = 0;    ///< frames per run at which errors are measured
+  SweepReference reference;  ///< what errors are measured against
+  /// This shard's finished jobs, in job order: all of them unless `stopped` is set.
+  std::vector<SweepPoint> points;
+  /// Empty when the sweep ran to its end; else how far SweepOptions::stop let it go, e.g.
+  /// "after 7 of 12 runs, the reference finished".
+  std::string stopped;
 };
 
 /// Checks that `options` fit `scene`; throws std::invalid_argument with one line when they do
