@@ -14,6 +14,7 @@ add_library(ressort_scene
   src/body_section.cpp
   src/finite_check.cpp
   src/scene_world.cpp
+  src/bodies_apart.cpp
 )
 add_library(ressort::scene ALIAS ressort_scene)
 # Parsing and checking a scene file is done once per run and is nlohmann_json's templates: -O1

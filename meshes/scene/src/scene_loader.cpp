@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "bodies_apart.hpp"
 #include "body_section.hpp"
 #include "json_file.hpp"
 #include "json_node.hpp"
@@ -448,7 +449,9 @@ Scene read_scene(const JsonNode& root, const std::filesystem::path& file,
   }
   scene.model.gravity = gravity;
 
-  read_colliders(root, scene, file_name);
+  read_colliders(root, scene, file_name);  // may push bodies out of the colliders first
+  if (const auto list = root.optional_member("bodies"))
+    detail::check_bodies_apart(file_name, *list, scene);
   read_settings(root, scene.settings);
   if (const auto bad = check_settings(scene.settings)) refuse(file_name, "", *bad);
   return scene;
