@@ -70,6 +70,7 @@ struct Body {
     buffers.history_valid = false;
     buffers.start_valid = false;
     if (implicit) implicit->reset_warm_start();
+    if (fast) fast->restart();
   }
   /// The guard's load term for the inputs, N: Σ |input force|, the grab spring's pull, and the
   /// wind's dynamic pressure on the whole surface, ½ ρ (C_d + C_l) |v_air|² A (so a body at rest

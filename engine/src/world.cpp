@@ -230,7 +230,8 @@ struct World::Impl {
         break;
       case Integrator::fast_mass_spring:
         if (!b.fast) b.fast = std::make_unique<FastMassSpring>(dyn);
-        b.fast->step(buf, b.state, next, h, settings.solver.local_global_iterations, solver_stats);
+        b.fast->step(buf, b.state, next, h, settings.solver.local_global_iterations, solver_stats,
+                     supports);
         break;
     }
     next.step = next_step;
@@ -260,6 +261,16 @@ struct World::Impl {
     if (!colliders.empty()) {
       b.contacts =
           contacts::resolve_contacts(*b.model, colliders, b.state, next, h, b.touched, records);
+      // Fast mass-spring's held particles rest on their support with no velocity left for the
+      // projection to take: they touch it all the same (their reaction is in contact_forces()).
+      if (settings.integrator == Integrator::fast_mass_spring) {
+        for (const FastMassSpring::SupportReaction& r : b.fast->support_reactions()) {
+          char& touched = b.touched[static_cast<std::size_t>(r.particle)];
+          if (r.reaction.isZero() || touched) continue;
+          touched = 1;
+          ++b.contacts;
+        }
+      }
       if (b.contacts > 0) buf.history_valid = false;
     }
     b.step_evaluations += dyn.evaluations() - evaluations_before;
@@ -281,8 +292,7 @@ struct World::Impl {
       if (!again) std::fill(b.collided.begin(), b.collided.end(), 0);
       with_bodies += b.collision.with_bodies;
       self = self || b.collision.self;
-      participants.push_back(
-          {b.model.get(), &b.surface, &b.edges, &b.collision, &b.state, &b.next, &b.collided});
+      participants.push_back(participant(b));
     });
     if (!self && with_bodies < 2) return;
     collision_stats += collision_solver.solve(participants, h, again);
@@ -291,6 +301,43 @@ struct World::Impl {
       b.collided_any = std::find(b.collided.begin(), b.collided.end(), 1) != b.collided.end();
       if (b.collided_any) b.buffers.history_valid = false;
     });
+  }
+
+  // Body b as the collision solver sees it (its step's start and predicted states).
+  static collide::CollisionBody participant(Body& b) {
+    return {b.model.get(), &b.surface, &b.edges, &b.collision, &b.state, &b.next, &b.collided};
+  }
+
+  // The collision part of a checkpoint: the solver's carried state, its last bodies as
+  // positions among the live ones (bodies() order, that of Checkpoint::bodies).
+  CollisionCheckpoint collision_checkpoint() const {
+    CollisionCheckpoint c;
+    c.stats = collision_stats;
+    collision_solver.save(c);
+    for (const collide::CollisionBody& p : collision_solver.last_bodies()) {
+      int position = 0;
+      bool found = false;
+      for (const BodySlot& s : bodies) {
+        if (!s.body) continue;
+        if (&s.body->surface == p.surface) {
+          found = true;
+          break;
+        }
+        ++position;
+      }
+      // Removed since: the next solve's bodies differ, so it finds new candidates with fresh
+      // caches, as a restored solver without candidates does.
+      if (!found) {
+        c.bodies.clear();
+        c.candidates_valid = false;
+        c.loose_boxes.clear();
+        c.vertex_triangle.clear();
+        c.edge_edge.clear();
+        return c;
+      }
+      c.bodies.push_back(position);
+    }
+    return c;
   }
 
   // Implicit Euler re-solves with the supports as constraints (stick or slide decided on the
@@ -1119,8 +1166,6 @@ Checkpoint World::checkpoint() const {
     if (!slot.body) continue;
     const Body& b = *slot.body;
     // What a checkpoint does not hold must not be there (ressort/checkpoint.hpp).
-    if (b.collides())
-      throw std::logic_error("a checkpoint does not hold contact between bodies (its pair cache)");
     if (b.loads.persistent.cols() > 0 || b.loads.one_shot.cols() > 0 || b.loads.grab ||
         !b.driven.empty())
       throw std::logic_error(
@@ -1134,13 +1179,19 @@ Checkpoint World::checkpoint() const {
       out.history_acceleration = b.buffers.next_a;
     }
     if (b.implicit) out.warm_start = b.implicit->warm_start();
+    if (b.fast)
+      for (const FastMassSpring::SupportReaction& r : b.fast->support_reactions())
+        out.support_reactions.push_back(
+            {r.particle, r.collider, {r.reaction.x(), r.reaction.y(), r.reaction.z()}});
     out.guard_reference_energy = b.guard.reference_energy();
     out.guard_energy_scale = b.guard.energy_scale();
     out.rebase_guard = b.rebase_guard;
     out.touched.assign(b.touched.begin(), b.touched.end());
+    out.collided.assign(b.collided.begin(), b.collided.end());
     out.contacts = b.contacts;
     out.force_evaluations = b.step_evaluations;
   }
+  c.collision = w.collision_checkpoint();
   return c;
 }
 
@@ -1168,14 +1219,40 @@ void World::restore(const Checkpoint& c) {
         (bc.previous && (!sized(bc.previous->x) || !sized(bc.previous->v))) ||
         (bc.history.cols() > 0 &&
          (!multistep || !sized(bc.history) || !sized(bc.history_acceleration))) ||
-        bc.touched.size() != static_cast<std::size_t>(n))
+        bc.touched.size() != static_cast<std::size_t>(n) ||
+        bc.collided.size() != (bodies[k]->collides() ? static_cast<std::size_t>(n) : 0))
       refuse("body " + std::to_string(k) + " has " + std::to_string(n) +
              " particles, its arrays are not of that size");
     Eigen::Index free = 0;
     for (int i = 0; i < n; ++i) free += bodies[k]->model->is_pinned(i) ? 0 : 3;
     if (bc.warm_start.size() != 0 && bc.warm_start.size() != free)
       refuse("body " + std::to_string(k) + "'s implicit warm start is not 3 per free particle");
+    for (std::size_t r = 0; r < bc.support_reactions.size(); ++r) {
+      const SupportReaction& s = bc.support_reactions[r];
+      const bool ordered = r == 0 || std::pair(bc.support_reactions[r - 1].particle,
+                                               bc.support_reactions[r - 1].collider) <
+                                         std::pair(s.particle, s.collider);
+      if (c.integrator != Integrator::fast_mass_spring || s.particle < 0 || s.particle >= n ||
+          bodies[k]->model->is_pinned(s.particle) || s.collider < 0 ||
+          static_cast<std::size_t>(s.collider) >= w.colliders.size() || !ordered)
+        refuse("body " + std::to_string(k) + "'s support reaction " + std::to_string(r) +
+               " is not of a free particle and a collider of this world (or not in order)");
+    }
   }
+  // The collision solver's last bodies, which its pairs number the surfaces of: bodies of this
+  // world that collide, each once, in the order the solver is given them.
+  std::vector<collide::CollisionBody> last;
+  for (std::size_t k = 0; k < c.collision.bodies.size(); ++k) {
+    const int position = c.collision.bodies[k];
+    if (position < 0 || static_cast<std::size_t>(position) >= bodies.size() ||
+        (k > 0 && position <= c.collision.bodies[k - 1]) ||
+        !bodies[static_cast<std::size_t>(position)]->collides())
+      refuse("its collisions are of body " + std::to_string(position) +
+             ", which is not a colliding body of this world (or not in order)");
+    last.push_back(Impl::participant(*bodies[static_cast<std::size_t>(position)]));
+  }
+  if (const std::string why = collide::CollisionSolver::mismatch(c.collision, last); !why.empty())
+    refuse(why);
   w.t = c.time;
   w.step = c.step;
   w.t_base = c.time_base;
@@ -1201,12 +1278,25 @@ void World::restore(const Checkpoint& c) {
       if (!b.implicit) b.implicit = std::make_unique<ImplicitEuler>(*b.dynamics);
       b.implicit->set_warm_start(bc.warm_start);
     }
+    if (!bc.support_reactions.empty()) {
+      if (!b.fast) b.fast = std::make_unique<FastMassSpring>(*b.dynamics);
+      std::vector<FastMassSpring::SupportReaction> reactions;
+      for (const SupportReaction& s : bc.support_reactions)
+        reactions.push_back(
+            {s.particle, s.collider, Eigen::Vector3d(s.reaction[0], s.reaction[1], s.reaction[2])});
+      b.fast->set_support_reactions(std::move(reactions));
+    }
     b.guard.restore(bc.guard_reference_energy, bc.guard_energy_scale);
     b.rebase_guard = bc.rebase_guard;
     b.touched.assign(bc.touched.begin(), bc.touched.end());
+    b.collided.assign(bc.collided.begin(), bc.collided.end());
+    // As the world's collide() left it: whether any particle of the body a collision moved.
+    b.collided_any = std::find(b.collided.begin(), b.collided.end(), 1) != b.collided.end();
     b.contacts = bc.contacts;
     b.step_evaluations = bc.force_evaluations;
   }
+  w.collision_solver.restore(c.collision, last);
+  w.collision_stats = c.collision.stats;
 }
 
 }  // namespace ressort

@@ -87,16 +87,24 @@ TEST(ContactBodies, ClothDrapesOverASphereAndComesToRest) {
   // Störmer–Verlet and leapfrog see the supports (engine/README.md §8.3), so the draped cloth is
   // a fixed point of their steps too (before, they kept a residual of ~0.1 m g). Midpoint and
   // Heun at 0.5 ms: their damped stable step here is 0.82 ms. (Explicit Euler and taylor2 are
-  // unstable at both; fast mass-spring's inexact backward Euler keeps 0.38 m g, §8.5.)
+  // unstable at both.) Fast mass-spring holds its resting particles by reactions in its global
+  // step (integrators/fast_mass_spring.hpp; before, it kept 0.59 m g), with 20 local/global
+  // iterations: the fixed point of the default 10 is backward Euler's only to 2.7e-3 m g here,
+  // above the criterion (§8.5).
   const std::pair<Integrator, double> runs[] = {{Integrator::semi_implicit_euler, 1e-3},
                                                 {Integrator::implicit_euler, 1e-3},
                                                 {Integrator::stormer_verlet, 1e-3},
                                                 {Integrator::leapfrog, 1e-3},
                                                 {Integrator::rk4, 1e-3},
                                                 {Integrator::midpoint, 5e-4},
-                                                {Integrator::heun, 5e-4}};
+                                                {Integrator::heun, 5e-4},
+                                                {Integrator::fast_mass_spring, 1e-3}};
   for (const auto& [i, h] : runs) {
-    World w = test::make_world(model, x, Eigen::Matrix3Xd::Zero(3, n * n), i, h);
+    WorldSettings settings;
+    settings.integrator = i;
+    settings.dt = h;
+    settings.solver.local_global_iterations = 20;  // read by fast mass-spring only
+    World w(model, State{x, Eigen::Matrix3Xd::Zero(3, n * n), 0.0, 0}, settings);
     bool rested = false;
     for (int step = 0; step < std::lround(10.0 / h) && !rested; ++step) {
       ASSERT_TRUE(w.step().ok()) << w.status().message();
@@ -116,7 +124,8 @@ TEST(ContactBodies, ClothDrapesOverASphereAndComesToRest) {
 // compare/scenes/jelly_drop.json) dropped 5 cm onto a floor with friction (μs 0.6, μd 0.5)
 // comes to rest by the documented --until-equilibrium criterion (net force below 1e-3 of each
 // particle's weight, speeds below 1e-3 g·1 s) within 3 s, with semi-implicit Euler (at 0.25 ms,
-// inside its stable step) and implicit Euler (at 1 ms), and no particle below the floor
+// inside its stable step), implicit Euler and fast mass-spring (at 1 ms), and no particle below
+// the floor
 // (1e-12 m: the projection's round-off). At rest on the floor the step must be a fixed point of
 // the integrator with its supports, with the reactions the world reports.
 TEST(ContactBodies, LatticeJellyDroppedOnAFloorComesToRest) {
@@ -141,7 +150,8 @@ TEST(ContactBodies, LatticeJellyDroppedOnAFloorComesToRest) {
   model.colliders.push_back(
       Collider{Plane{Eigen::Vector3d::UnitY(), 0.0}, {0.6, 0.5, 0.0}, Eigen::Vector3d::Zero()});
   for (const auto& [i, h] : {std::pair{Integrator::semi_implicit_euler, 2.5e-4},
-                             std::pair{Integrator::implicit_euler, 1e-3}}) {
+                             std::pair{Integrator::implicit_euler, 1e-3},
+                             std::pair{Integrator::fast_mass_spring, 1e-3}}) {
     World w = test::make_world(model, x, Eigen::Matrix3Xd::Zero(3, n * n * n), i, h);
     bool rested = false;
     for (int step = 0; step < std::lround(3.0 / h) && !rested; ++step) {

@@ -26,7 +26,8 @@ ressort_command_test(run_command_tests
         RunCommand.SweepResultsDoNotDependOnTheThreadCountOrOnSharding
         RunCommand.StabilityAndSweepStepTheWorldOfBothBodies
         RunCommand.ABlockDroppedOnAClothRunsToTheEnd RunCommand.ExportFramesJoinsTheMeshBodiesSurfaces
-        RunCommand.StabilityOfAChainAndAClothGridAtRestMatchesTheory RunCommand.SetReachesABodysKeys)
+        RunCommand.StabilityOfAChainAndAClothGridAtRestMatchesTheory RunCommand.SetReachesABodysKeys
+        ResumeCommand.BodiesInContactKilledBetweenCheckpointsResumeToTheSameBytes)
 
 # The stability study and the sweep over the extreme suite: label `long`, which the asan test
 # preset excludes (CMakePresets.json) — 15-20 min each under the sanitizers, 40 s in release.

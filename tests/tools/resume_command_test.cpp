@@ -10,7 +10,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <fstream>
+#include <limits>
 
 #include "cli_fixture.hpp"
 
@@ -59,6 +61,20 @@ class ResumeCommand : public RunCommand {
     RunCommand::SetUp();
     scene_ = work() / "chain.json";
     std::ofstream(scene_) << chain_scene(50);
+  }
+
+  /// `ressort resume x` refuses the checkpoint `file` with one line on stderr that names it and
+  /// says `what`, exit code 2, and changes nothing: the checkpoint stays, no x appears.
+  void expect_resume_refused(const fs::path& file, const std::string& what) const {
+    SCOPED_TRACE(what);
+    const Result r = ressort("resume x");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(line_count(r.err), 1u) << r.err;
+    EXPECT_EQ(r.err.rfind("ressort: error: " + file.string() + ": ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_TRUE(fs::exists(file));  // refused: nothing changed, it can still be resumed
+    EXPECT_FALSE(fs::exists(work() / "x"));
   }
 
   /// Starts `ressort ARGS` in work() with RESSORT_TEST_STOP_AT_STEP = `step`, waits until it
@@ -155,6 +171,87 @@ TEST_F(ResumeCommand, EveryIntegratorKilledBetweenCheckpointsResumesToTheSameByt
   }
 }
 
+// Contact between bodies: the shipped jelly stack (two lattice jellies, the upper dropped 3 cm
+// onto the lower, which rests on the floor), shortened to 0.2 s. The upper lands at t = 0.08 s
+// and rests on the lower from there on, so the checkpoint at 0.15 s holds the collision solver's
+// candidate pairs and the warm starts of contacts that continue. Killed at t = 0.175 s (after
+// the checkpoints at 0.05, 0.1 and 0.15 s) and resumed, it writes an uninterrupted run's bytes
+// with every integrator. Störmer–Verlet and leapfrog take steps of 0.25 ms: the scene's 0.5 ms
+// exceeds their stable step (0.33 ms).
+TEST_F(ResumeCommand, BodiesInContactKilledBetweenCheckpointsResumeToTheSameBytes) {
+  const std::string scene = (scenes_dir / "jelly_stack.json").string();
+  const Result list = ressort("run --list-integrators");
+  ASSERT_EQ(list.exit_code, 0);
+  for (const std::string& integrator : split(list.out, '\n')) {
+    SCOPED_TRACE(integrator);
+    const bool halved = integrator == "stormer-verlet" || integrator == "leapfrog";
+    const std::vector<std::string> options = {"--set",        "/duration=0.2",
+                                              "--set",        halved ? "/dt=0.00025" : "/dt=0.0005",
+                                              "--integrator", integrator};
+    std::string quoted;
+    for (const std::string& o : options) quoted.append(1, ' ').append(quote(o));
+    const std::string full = "full_" + integrator, resumed = "resumed_" + integrator;
+    const Result r = run(quote(scene) + quoted + " --out " + full);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // The upper jelly (centre of mass 0.33 m up at the start) rests on the lower one (0.2 m
+    // tall): it did not fall through it.
+    const std::string upper = read_lines(work() / full / "bodies.csv")[2];
+    EXPECT_GT(std::stod(split(upper, ',')[9]), 0.28) << upper;
+    std::vector<std::string> args = {"run", scene};
+    args.insert(args.end(), options.begin(), options.end());
+    args.insert(args.end(), {"--out", resumed, "--checkpoint-every", "0.05"});
+    std::string why;
+    ASSERT_TRUE(kill_at_step(args, halved ? 700 : 350, why)) << why;
+    ASSERT_EQ(checkpoints(resumed).size(), 1u);
+    const Result again = ressort("resume " + resumed);
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    expect_same_outputs(full, resumed);
+  }
+}
+
+// The collision part of a checkpoint is checked as the rest: a value no checkpoint can hold (an
+// impulse that is not finite) is a malformed file, a pair of primitives the scene's surfaces do
+// not have is a checkpoint of another world; one line naming the file, exit 2, nothing changed.
+// The last edge–edge pair is the last 64 bytes before the collision counters (6 × 8 bytes) and
+// the checksum (FNV-1a of the payload, after the 35-byte header), recomputed here so that the
+// values themselves are what is refused.
+TEST_F(ResumeCommand, BadCollisionValuesInACheckpointAreRefused) {
+  const std::string scene = (scenes_dir / "jelly_stack.json").string();
+  std::string why;
+  ASSERT_TRUE(kill_at_step(
+      {"run", scene, "--set", "/duration=0.2", "--out", "x", "--checkpoint-every", "0.1"}, 250,
+      why))
+      << why;
+  const std::vector<fs::path> found = checkpoints("x");
+  ASSERT_EQ(found.size(), 1u);
+  const fs::path file = found.front();
+  const std::string good = bytes_of(file);
+  constexpr std::size_t header = 35, counters = 6 * 8, sum = 8, pair = 64;
+  ASSERT_GT(good.size(), header + counters + sum + pair);
+  const std::size_t last_pair = good.size() - sum - counters - pair;
+  const auto write_with = [&](std::size_t at, const auto value) {
+    std::string bytes = good;
+    std::memcpy(bytes.data() + at, &value, sizeof value);
+    std::uint64_t hash = 14695981039346656037ull;
+    for (std::size_t k = header; k < bytes.size() - sum; ++k) {
+      hash ^= static_cast<unsigned char>(bytes[k]);
+      hash *= 1099511628211ull;
+    }
+    std::memcpy(bytes.data() + bytes.size() - sum, &hash, sum);
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  };
+  const auto refused = [&](const std::string& what) { expect_resume_refused(file, what); };
+  write_with(last_pair + 56, std::numeric_limits<double>::quiet_NaN());  // its recovery impulse
+  refused("is malformed: the edge-edge collision pairs: pair ");
+  write_with(last_pair + 56, -1.0);
+  refused("has an impulse not finite or negative");
+  write_with(last_pair + 8, std::int64_t{1} << 30);  // its second edge
+  refused("is not of this world: an edge-edge collision pair is not of its colliding bodies'");
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << good;
+  const Result r = ressort("resume x");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 // A cluster ends a job at its time limit with SIGTERM: the run stops after the current frame,
 // puts its interrupted set in place with a checkpoint of that moment, and `ressort resume`
 // continues it to the bytes of an uninterrupted run. Störmer–Verlet carries a history, the
@@ -231,17 +328,7 @@ TEST_F(ResumeCommand, BadCheckpointsAreRefusedWithOneLineNamingTheFile) {
   ASSERT_EQ(found.size(), 1u);
   const fs::path file = found.front();
   const std::string good = bytes_of(file), scene = bytes_of(scene_);
-  const auto refused = [&](const std::string& what) {
-    SCOPED_TRACE(what);
-    const Result r = ressort("resume x");
-    EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_EQ(line_count(r.err), 1u) << r.err;
-    EXPECT_EQ(r.err.rfind("ressort: error: " + file.string() + ": ", 0), 0u) << r.err;
-    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
-    EXPECT_TRUE(r.out.empty()) << r.out;
-    EXPECT_TRUE(fs::exists(file));  // refused: nothing changed, it can still be resumed
-    EXPECT_FALSE(fs::exists(work() / "x"));
-  };
+  const auto refused = [&](const std::string& what) { expect_resume_refused(file, what); };
   const auto write = [](const fs::path& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
   };
@@ -258,7 +345,7 @@ TEST_F(ResumeCommand, BadCheckpointsAreRefusedWithOneLineNamingTheFile) {
   std::string version = good;
   version[19] = static_cast<char>(version[19] + 1);  // the format version, after the magic
   write(file, version);
-  refused("checkpoint format 3");
+  refused("checkpoint format 4");
   write(file, good);
   write(scene_, scene + " ");
   refused("changed since the run started");

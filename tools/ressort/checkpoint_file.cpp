@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -20,7 +22,8 @@ namespace {
 // bits they are (doubles included: a resumed run must continue from the very same bits); the
 // mark refuses a file from a machine of the other order. The version changes with the payload.
 constexpr std::string_view magic = "ressort checkpoint\n";
-constexpr std::uint32_t format_version = 2;  // 2: the frame export options
+// 2: the frame export options; 3: the collision solver's pairs, and the bodies' collided flags.
+constexpr std::uint32_t format_version = 3;
 constexpr std::uint32_t byte_order_mark = 0x01020304;
 constexpr std::size_t header_size = magic.size() + 4 + 4 + 8;
 
@@ -154,14 +157,44 @@ std::string payload(const RunCheckpoint& c) {
     w.put(b.history);
     w.put(b.history_acceleration);
     w.put(b.warm_start);
+    w.put(static_cast<std::uint64_t>(b.support_reactions.size()));
+    for (const SupportReaction& s : b.support_reactions) {
+      w.put(static_cast<std::int64_t>(s.particle));
+      w.put(static_cast<std::int64_t>(s.collider));
+      w.put(s.reaction);
+    }
     w.put(b.guard_reference_energy);
     w.put(b.guard_energy_scale);
     w.put(static_cast<std::uint8_t>(b.rebase_guard));
     w.put(static_cast<std::uint64_t>(b.touched.size()));
     w.bytes.append(reinterpret_cast<const char*>(b.touched.data()), b.touched.size());
+    w.put(static_cast<std::uint64_t>(b.collided.size()));
+    w.bytes.append(reinterpret_cast<const char*>(b.collided.data()), b.collided.size());
     w.put(static_cast<std::int64_t>(b.contacts));
     w.put(b.force_evaluations);
   }
+  const CollisionCheckpoint& col = k.collision;
+  w.put(static_cast<std::uint64_t>(col.bodies.size()));
+  for (const int b : col.bodies) w.put(static_cast<std::int64_t>(b));
+  w.put(col.solves);
+  w.put(static_cast<std::uint8_t>(col.candidates_valid));
+  w.put(static_cast<std::uint64_t>(col.loose_boxes.size()));
+  for (const std::array<double, 6>& box : col.loose_boxes) w.put(box);
+  for (const std::vector<CollisionPair>* pairs : {&col.vertex_triangle, &col.edge_edge}) {
+    w.put(static_cast<std::uint64_t>(pairs->size()));
+    for (const CollisionPair& p : *pairs) {
+      w.put(static_cast<std::int64_t>(p.primitives[0]));
+      w.put(static_cast<std::int64_t>(p.primitives[1]));
+      w.put(p.solve);
+      w.put(p.normal);
+      w.put(p.friction);
+      w.put(p.recovery);
+    }
+  }
+  const CollisionStats& cs = col.stats;
+  for (const std::int64_t n :
+       {cs.proximity, cs.contact_sweeps, cs.ccd, cs.ccd_passes, cs.zone_rounds, cs.zone_particles})
+    w.put(n);
   return w.bytes;
 }
 
@@ -212,14 +245,89 @@ RunCheckpoint parse(std::string_view bytes) {
     b.history = r.matrix("a body's history");
     b.history_acceleration = r.matrix("a body's history");
     b.warm_start = r.vector("a body's warm start");
+    const std::uint64_t supports = r.count(5 * 8, "a body's support reactions");
+    for (std::uint64_t n = 0; n < supports; ++n) {
+      SupportReaction& s = b.support_reactions.emplace_back();
+      for (int* index : {&s.particle, &s.collider}) {
+        const auto value = r.get<std::int64_t>("a body's support reactions");
+        if (value < 0 || value > INT_MAX)
+          Reader::malformed(fmt::format("support reaction {} names index {}", n, value));
+        *index = static_cast<int>(value);
+      }
+      s.reaction = r.get<std::array<double, 3>>("a body's support reactions");
+      if (!std::isfinite(s.reaction[0]) || !std::isfinite(s.reaction[1]) ||
+          !std::isfinite(s.reaction[2]))
+        Reader::malformed(fmt::format("support reaction {} is not finite", n));
+    }
     b.guard_reference_energy = r.get<double>("a body's guard");
     b.guard_energy_scale = r.get<double>("a body's guard");
     b.rebase_guard = r.get<std::uint8_t>("a body's guard") != 0;
     b.touched.resize(r.count(1, "a body's contacts"));
     r.take(b.touched.data(), b.touched.size(), "a body's contacts");
+    b.collided.resize(r.count(1, "a body's contacts"));
+    r.take(b.collided.data(), b.collided.size(), "a body's contacts");
     b.contacts = static_cast<int>(r.get<std::int64_t>("a body's contacts"));
     b.force_evaluations = r.get<std::int64_t>("a body's counters");
   }
+  // The collision solver's part: what the engine checks against the world (sizes, the
+  // primitives' range) it refuses in restore(); what no world can hold is refused here.
+  CollisionCheckpoint& col = k.collision;
+  const std::uint64_t colliding = r.count(8, "the collisions");
+  for (std::uint64_t n = 0; n < colliding; ++n) {
+    const auto b = r.get<std::int64_t>("the collisions");
+    if (b < 0 || static_cast<std::uint64_t>(b) >= bodies || (n > 0 && b <= col.bodies.back()))
+      Reader::malformed(
+          fmt::format("its collisions name body {} of {} (or out of order)", b, bodies));
+    col.bodies.push_back(static_cast<int>(b));
+  }
+  col.solves = r.get<std::int64_t>("the collisions");
+  if (col.solves < 0)
+    Reader::malformed(fmt::format("its collision solve count {} is negative", col.solves));
+  col.candidates_valid = r.get<std::uint8_t>("the collisions") != 0;
+  const std::uint64_t boxes = r.count(6 * sizeof(double), "the collision boxes");
+  for (std::uint64_t n = 0; n < boxes; ++n) {
+    const auto box = r.get<std::array<double, 6>>("the collision boxes");
+    for (int a = 0; a < 3; ++a) {
+      const double lo = box[static_cast<std::size_t>(a)], hi = box[static_cast<std::size_t>(a + 3)];
+      if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
+        Reader::malformed(fmt::format("collision box {} is not finite or inside out", n));
+    }
+    col.loose_boxes.push_back(box);
+  }
+  for (std::vector<CollisionPair>* pairs : {&col.vertex_triangle, &col.edge_edge}) {
+    const char* what = pairs == &col.vertex_triangle ? "the vertex-triangle collision pairs"
+                                                     : "the edge-edge collision pairs";
+    const std::uint64_t count = r.count(8 * 8, what);
+    for (std::uint64_t n = 0; n < count; ++n) {
+      CollisionPair& p = pairs->emplace_back();
+      for (int& primitive : p.primitives) {
+        const auto index = r.get<std::int64_t>(what);
+        if (index < 0 || index > INT_MAX)
+          Reader::malformed(fmt::format("{}: primitive {} does not exist", what, index));
+        primitive = static_cast<int>(index);
+      }
+      p.solve = r.get<std::int64_t>(what);
+      p.normal = r.get<double>(what);
+      p.friction = r.get<std::array<double, 3>>(what);
+      p.recovery = r.get<double>(what);
+      if (p.solve < -1 || p.solve > col.solves)
+        Reader::malformed(
+            fmt::format("{}: solve {} is not of its {} solves", what, p.solve, col.solves));
+      // Impulses, N·s: finite, and the normal and recovery ones never negative (λ ≥ 0).
+      if (!std::isfinite(p.normal) || !std::isfinite(p.recovery) || p.normal < 0.0 ||
+          p.recovery < 0.0 || !std::isfinite(p.friction[0]) || !std::isfinite(p.friction[1]) ||
+          !std::isfinite(p.friction[2]))
+        Reader::malformed(
+            fmt::format("{}: pair {} has an impulse not finite or negative", what, n));
+    }
+  }
+  if (!col.candidates_valid &&
+      (!col.loose_boxes.empty() || !col.vertex_triangle.empty() || !col.edge_edge.empty()))
+    Reader::malformed("it has collision pairs without current candidates");
+  CollisionStats& cs = col.stats;
+  for (std::int64_t* n : {&cs.proximity, &cs.contact_sweeps, &cs.ccd, &cs.ccd_passes,
+                          &cs.zone_rounds, &cs.zone_particles})
+    *n = r.get<std::int64_t>("the collision counters");
   if (!r.bytes.empty()) Reader::malformed(fmt::format("{} bytes after its end", r.bytes.size()));
   return c;
 }

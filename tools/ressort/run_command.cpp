@@ -477,18 +477,6 @@ Prepared prepare(const RunOptions& options) {
       return p;
     }
   }
-  // What a checkpoint does not hold (ressort/checkpoint.hpp, README.md "Checkpoints and resume").
-  if (options.checkpoint_every > 0.0) {
-    for (const scene::SceneBody& b : scene.bodies) {
-      if (b.def.collision.with_bodies || b.def.collision.self) {
-        p.error = error(exit_bad_input,
-                        fmt::format("--checkpoint-every: {} has contact between bodies (a "
-                                    "\"collision\" section), which checkpoints do not hold yet",
-                                    scene.source.filename().string()));
-        return p;
-      }
-    }
-  }
   try {
     p.world.emplace(scene::make_world(p.scene, scene.settings));
   } catch (const std::bad_alloc&) {

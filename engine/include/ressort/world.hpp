@@ -256,12 +256,13 @@ class World {
 
   // --- Checkpoints (ressort/checkpoint.hpp; engine/README.md §12) ---------------------------
 
-  /// The world's dynamic state now. Throws std::logic_error if a body has inputs (forces, driven
-  /// pins, a grab, wind) or contact with bodies: a checkpoint does not hold them.
+  /// The world's dynamic state now, collisions between bodies included. Throws std::logic_error
+  /// if a body has inputs (forces, driven pins, a grab, wind): a checkpoint does not hold them.
   Checkpoint checkpoint() const;
   /// Puts `checkpoint` back into this world, built from the same definitions: the next steps are
   /// bit for bit those of the world it was taken from. Throws std::invalid_argument, changing
-  /// nothing, if its integrator, h, bodies or particle counts are not this world's.
+  /// nothing, if its integrator, h, bodies, particle counts or collision pairs are not this
+  /// world's.
   void restore(const Checkpoint& checkpoint);
 
  private:

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "collide/geometry.hpp"
+#include "ressort/checkpoint.hpp"
 
 namespace ressort::collide {
 
@@ -87,6 +88,88 @@ CollisionReport CollisionSolver::solve(std::span<const CollisionBody> bodies, do
     }
   }
   return report;
+}
+
+void CollisionSolver::save(CollisionCheckpoint& out) const {
+  out.solves = solves_;
+  out.candidates_valid = candidates_valid_;
+  out.loose_boxes.clear();
+  out.vertex_triangle.clear();
+  out.edge_edge.clear();
+  if (!candidates_valid_) return;  // the next solve finds them again: nothing of them is read
+  out.loose_boxes.reserve(loose_vertex_boxes_.size());
+  for (const Aabb& b : loose_vertex_boxes_)
+    out.loose_boxes.push_back({b.lo.x(), b.lo.y(), b.lo.z(), b.hi.x(), b.hi.y(), b.hi.z()});
+  const auto pairs = [](const std::vector<std::array<int, 2>>& pairs,
+                        const std::vector<PairCache>& cache, std::vector<CollisionPair>& into) {
+    into.reserve(pairs.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const PairCache& c = cache[k];
+      into.push_back({pairs[k],
+                      c.solve,
+                      c.normal,
+                      {c.friction.x(), c.friction.y(), c.friction.z()},
+                      c.recovery});
+    }
+  };
+  pairs(vt_pairs_, vt_cache_, out.vertex_triangle);
+  pairs(ee_pairs_, ee_cache_, out.edge_edge);
+}
+
+std::string CollisionSolver::mismatch(const CollisionCheckpoint& saved,
+                                      std::span<const CollisionBody> bodies) {
+  if (saved.solves < 0) return "its collision solve count is negative";
+  if (!saved.candidates_valid) {
+    if (!saved.loose_boxes.empty() || !saved.vertex_triangle.empty() || !saved.edge_edge.empty())
+      return "it has collision pairs without current candidates";
+    return {};
+  }
+  std::size_t vertices = 0, triangles = 0, edges = 0;
+  for (const CollisionBody& b : bodies) {
+    vertices += static_cast<std::size_t>(b.surface->vertices);
+    triangles += b.surface->triangles.size();
+    edges += b.edges->edges.size();
+  }
+  if (saved.loose_boxes.size() != vertices)
+    return std::to_string(saved.loose_boxes.size()) + " loose collision boxes, its colliding " +
+           "bodies have " + std::to_string(vertices) + " surface vertices";
+  const auto within = [](int k, std::size_t n) {
+    return k >= 0 && static_cast<std::size_t>(k) < n;
+  };
+  const auto dated = [&](const CollisionPair& p) {
+    return p.solve >= -1 && p.solve <= saved.solves;
+  };
+  for (const CollisionPair& p : saved.vertex_triangle)
+    if (!within(p.primitives[0], vertices) || !within(p.primitives[1], triangles) || !dated(p))
+      return "a vertex-triangle collision pair is not of its colliding bodies' surfaces";
+  for (const CollisionPair& p : saved.edge_edge)
+    if (!within(p.primitives[0], edges) || !within(p.primitives[1], edges) ||
+        p.primitives[0] >= p.primitives[1] || !dated(p))
+      return "an edge-edge collision pair is not of its colliding bodies' surfaces";
+  return {};
+}
+
+void CollisionSolver::restore(const CollisionCheckpoint& saved,
+                              std::span<const CollisionBody> bodies) {
+  bodies_.assign(bodies.begin(), bodies.end());
+  solves_ = saved.solves;
+  candidates_valid_ = saved.candidates_valid;
+  loose_vertex_boxes_.clear();
+  for (const std::array<double, 6>& b : saved.loose_boxes)
+    loose_vertex_boxes_.push_back(
+        {Eigen::Vector3d(b[0], b[1], b[2]), Eigen::Vector3d(b[3], b[4], b[5])});
+  const auto pairs = [](const std::vector<CollisionPair>& from, std::vector<std::array<int, 2>>& to,
+                        std::vector<PairCache>& cache) {
+    to.clear();
+    cache.clear();
+    for (const CollisionPair& p : from) {
+      to.push_back(p.primitives);
+      cache.push_back({kUnknown, p.solve, p.normal,
+                       Eigen::Vector3d(p.friction[0], p.friction[1], p.friction[2]), p.recovery});
+    }
+  };
+  pairs(saved.vertex_triangle, vt_pairs_, vt_cache_);
+  pairs(saved.edge_edge, ee_pairs_, ee_cache_);
 }
 
 void CollisionSolver::gather(std::span<const CollisionBody> bodies, double h) {

@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "collide/box_grid.hpp"
@@ -39,6 +40,10 @@
 #include "ressort/model.hpp"
 #include "ressort/state.hpp"
 #include "surface_map.hpp"
+
+namespace ressort {
+struct CollisionCheckpoint;  // ressort/checkpoint.hpp
+}  // namespace ressort
 
 namespace ressort::collide {
 
@@ -69,6 +74,27 @@ class CollisionSolver {
   /// (implicit Euler's, after its constrained solve), which the first one's impulses, already
   /// in the state, do not warm-start; what it adds is kept with them for the next step.
   CollisionReport solve(std::span<const CollisionBody> bodies, double h, bool again = false);
+
+  // --- Checkpoints (World::checkpoint(), ressort/checkpoint.hpp) ---
+  // What survives from one solve() to the next and changes later results: the candidate pairs
+  // (their order is the Gauss–Seidel order), their caches' impulses (the warm start), the solve
+  // count those are dated by, whether the candidates are current and the loose vertex boxes that
+  // decide it, and which bodies they are of. The rest, the caches' start distances included, is
+  // rebuilt by every solve.
+
+  /// The bodies of the last solve (empty before the first): the next solve keeps the candidate
+  /// pairs only for the same surfaces and settings (by address) and particle counts.
+  std::span<const CollisionBody> last_bodies() const { return bodies_; }
+  /// The carried state into `out`: solves, candidates_valid and, with it, the loose boxes and
+  /// pairs (not `bodies` nor `stats`, which are the world's).
+  void save(CollisionCheckpoint& out) const;
+  /// Why `saved` cannot be put back with `bodies` standing for the last solve's, or "": its
+  /// boxes and primitives must be those of their surfaces, its impulses dated at most `solves`.
+  static std::string mismatch(const CollisionCheckpoint& saved,
+                              std::span<const CollisionBody> bodies);
+  /// Puts back what save() took (checked by mismatch()), `bodies` standing for the last solve's:
+  /// the next solves are then those of the solver it came from, bit for bit.
+  void restore(const CollisionCheckpoint& saved, std::span<const CollisionBody> bodies);
 
   static constexpr double kProximityFraction = 0.1;  // ζ, of the gap to the thickness per step
   static constexpr double kCcdSeparation = 0.1;      // of the thickness, after a CCD impulse

@@ -13,9 +13,6 @@ struct Touch {
   bool pressing;
 };
 constexpr std::size_t kMaxTouches = 8;
-// A particle this close to a surface (m) counts as resting on it: contact resolution leaves
-// particles on the surface up to round-off (~1e-16 of the coordinates).
-constexpr double kTouching = 1e-9;
 }  // namespace
 
 int project_onto_supports(const Model& model, std::span<const PlacedCollider> colliders,

@@ -30,6 +30,10 @@
 
 namespace ressort::contacts {
 
+/// A particle this close to a surface (m) counts as resting on it: contact resolution leaves
+/// particles on the surface up to round-off (~1e-16 of the coordinates).
+inline constexpr double kTouching = 1e-9;
+
 /// A particle's contact with one collider as the projection found it; implicit Euler's
 /// constrained solve (integrators/implicit_supports.hpp) starts from these.
 struct SupportContact {
@@ -67,7 +71,8 @@ inline int resolve_contacts(const Model& model, std::span<const PlacedCollider> 
 /// (engine/README.md §8.3). Only those: a stage that stopped a particle arriving within the step
 /// would leave the step's position short of the support while its velocity, made of the
 /// stages' unconstrained accelerations, kept the whole fall (the energy would rise); the
-/// arrival is the step's own projection's. Without colliders it does nothing.
+/// arrival is the step's own projection's. Without colliders it does nothing. Fast mass-spring
+/// reads the same supports in its iterations (integrators/fast_mass_spring.hpp).
 struct StageSupports {
   const Model* model = nullptr;
   std::span<const PlacedCollider> colliders;

@@ -2,6 +2,7 @@
 
 #include <Eigen/SparseCore>
 #include <cmath>
+#include <utility>
 
 #include "forces/springs.hpp"
 
@@ -197,8 +198,77 @@ void FastMassSpring::local_step() {
   }
 }
 
+void FastMassSpring::find_supports(const State& in, const contacts::StageSupports& supports) {
+  previous_reactions_.swap(reactions_);
+  reactions_.clear();
+  normals_.clear();
+  sliding_.clear();
+  if (supports.model == nullptr || supports.colliders.empty()) return;
+  std::size_t warm = 0;  // both lists are by particle, then collider
+  for (const int i : free_) {
+    for (std::size_t j = 0; j < supports.colliders.size(); ++j) {
+      const contacts::Proximity p = contacts::proximity(supports.colliders[j], in.x.col(i), in.t);
+      if (p.distance > contacts::kTouching) continue;
+      SupportReaction r{i, static_cast<int>(j), Eigen::Vector3d::Zero()};
+      while (warm < previous_reactions_.size() &&
+             std::pair(previous_reactions_[warm].particle, previous_reactions_[warm].collider) <
+                 std::pair(r.particle, r.collider))
+        ++warm;
+      if (warm < previous_reactions_.size() && previous_reactions_[warm].particle == i &&
+          previous_reactions_[warm].collider == r.collider)
+        r.reaction = previous_reactions_[warm].reaction;
+      reactions_.push_back(r);
+      normals_.push_back(p.normal);
+      sliding_.push_back(false);
+    }
+  }
+}
+
+void FastMassSpring::update_reactions(const State& in, double h,
+                                      const contacts::StageSupports& supports) {
+  const Model& model = dyn_.model();
+  for (std::size_t k = 0; k < reactions_.size(); ++k) {
+    SupportReaction& r = reactions_[k];
+    const contacts::PlacedCollider& c = supports.colliders[static_cast<std::size_t>(r.collider)];
+    const Eigen::Vector3d& n = normals_[k];
+    const Eigen::Index row = reduced_[static_cast<std::size_t>(r.particle)];
+    // The displacement over the step relative to the collider, and the reaction that would
+    // cancel it (Richardson's step with the particle's mass).
+    const Eigen::Vector3d moved = x_.col(row) - in.x.col(r.particle) - h * c.velocity;
+    Eigen::Vector3d next = r.reaction - model.mass[r.particle] * moved;
+    const double normal = next.dot(n);
+    if (normal <= 0.0) {  // a support only pushes: released
+      r.reaction.setZero();
+      sliding_[k] = false;
+      continue;
+    }
+    Eigen::Vector3d tangential = next - normal * n;
+    const double friction = tangential.norm();
+    const Surface& s = c.def.surface;
+    sliding_[k] = friction > s.static_friction * normal;
+    if (sliding_[k])  // outside the static cone: sliding, μd
+      tangential *= s.dynamic_friction * normal / friction;
+    r.reaction = normal * n + tangential;
+  }
+}
+
+void FastMassSpring::hold_supported(const State& in, double h,
+                                    const contacts::StageSupports& supports) {
+  for (std::size_t k = 0; k < reactions_.size(); ++k) {
+    const SupportReaction& r = reactions_[k];
+    if (r.reaction.isZero()) continue;  // released
+    const contacts::PlacedCollider& c = supports.colliders[static_cast<std::size_t>(r.collider)];
+    const Eigen::Index row = reduced_[static_cast<std::size_t>(r.particle)];
+    const Eigen::Vector3d start = in.x.col(r.particle) + h * c.velocity;
+    Eigen::Vector3d moved = x_.col(row) - start;
+    moved = sliding_[k] ? Eigen::Vector3d(moved - moved.dot(normals_[k]) * normals_[k])
+                        : Eigen::Vector3d::Zero();
+    x_.col(row) = start + moved;
+  }
+}
+
 void FastMassSpring::step(Buffers& buf, const State& in, State& out, double h, int iterations,
-                          SolverStats& stats) {
+                          SolverStats& stats, const contacts::StageSupports& supports) {
   if (!matrix_is_current(h)) factor(h);
   const Model& model = dyn_.model();
   const int n = model.size();
@@ -255,11 +325,26 @@ void FastMassSpring::step(Buffers& buf, const State& in, State& out, double h, i
     weight_[t] = h2 * model.springs[t].stiffness;
     rest_[t] = model.springs[t].rest_length;
   }
+  // The resting contacts, with their last reactions in the prediction (the header).
+  find_supports(in, supports);
+  for (const SupportReaction& r : reactions_) {
+    const Eigen::Index row = reduced_[static_cast<std::size_t>(r.particle)];
+    x_.col(row) += r.reaction / model.mass[r.particle];
+    p_.col(r.particle) = x_.col(row);
+  }
   for (int k = 0; k < iterations; ++k) {
-    // Local step: each spring's direction from the current iterate; global step: one solve.
+    // Local step: each spring's direction from the current iterate; global step: one solve,
+    // with the supports' reactions.
     local_step();
+    for (const SupportReaction& r : reactions_)
+      rhs_.col(reduced_[static_cast<std::size_t>(r.particle)]) += r.reaction;
     previous_ = x_;
     solve();
+  }
+  // The reactions from the step's result, then what they decided held exactly (the header).
+  if (!reactions_.empty()) {
+    update_reactions(in, h, supports);
+    hold_supported(in, h, supports);
   }
 
   out.x = end_;

@@ -15,12 +15,32 @@
 // excess back explicitly is unstable once h c/m is large (engine/README.md §3.11). Every other
 // force (gravity, loads, inputs, wind, gravitation) is explicit, from the start state:
 // y = x_n + h v_n + h² M⁻¹ F_explicit(x_n, v_n).
+//
+// Supports: a particle resting on a collider at the start of the step (the stages' supports,
+// contacts::StageSupports) gets a reaction r (N·s², a position-level impulse: h² times the
+// force) in the global step's right-hand side, so that its springs' other ends see it held
+// where the support holds it — without it the global solve lets it sink under gravity, its free
+// neighbours settle against the sunk positions, and after the step's projection a draped cloth
+// freezes away from equilibrium (0.59 m g of net force on drape.json). r is carried from step
+// to step and updated once per step from the step's result, a projected Uzawa iteration across
+// the steps: r += m (−δ), δ the particle's displacement relative to the collider over the step
+// (Richardson's step with M: M (A⁻¹)_CC ≤ I because A ≥ M, so it converges at any stiffness),
+// then r_n ≥ 0 (a support only pushes; r_n < 0 releases it) and |r_t| ≤ μs r_n, else
+// r_t = μd r_n along r_t (Coulomb: sliding). Once per step and not per local/global iteration:
+// the iterates restart from the inertial prediction y each step, and updates on them leave a
+// steady offset between a held particle and its support (2e-6 m on drape.json, whatever the
+// iteration count), while at a steady state of the per-step update δ = 0 exactly — a resting
+// body is then an exact fixed point. A contact whose reaction is not zero then holds exactly
+// what it decided: a sticking particle stays put relative to its collider, a sliding one keeps
+// only its tangential motion. The step's own projection follows as for every integrator, and
+// the world counts these held particles as touching their support (engine/README.md §3.11).
 
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <vector>
 
+#include "contacts/contact_solver.hpp"
 #include "dynamics.hpp"
 #include "integrators/integrators.hpp"
 #include "ressort/state.hpp"
@@ -37,8 +57,21 @@ class FastMassSpring {
   /// evaluated here. Refactors the matrix when h, a mass, a pin, a stiffness, a damping or the
   /// drag changed since the last factorization. Updates `stats`: iterations, and as last_error
   /// the relative size of the last iteration's update |x_k − x_{k−1}| / |x_k − x_n|.
-  void step(Buffers& buf, const State& in, State& out, double h, int iterations,
-            SolverStats& stats);
+  void step(Buffers& buf, const State& in, State& out, double h, int iterations, SolverStats& stats,
+            const contacts::StageSupports& supports = {});
+
+  /// A particle's resting contact with a collider and its reaction r, N·s² (the warm start).
+  struct SupportReaction {
+    int particle = 0;
+    int collider = 0;  ///< index in the world's colliders
+    Eigen::Vector3d reaction = Eigen::Vector3d::Zero();
+  };
+  /// The reactions of the last step's resting contacts, by particle then collider: the next
+  /// step's warm start (a checkpoint keeps them).
+  const std::vector<SupportReaction>& support_reactions() const { return reactions_; }
+  void set_support_reactions(std::vector<SupportReaction> r) { reactions_ = std::move(r); }
+  /// Forgets the warm start (a state set from outside: World::set_state, an impulse).
+  void restart() { reactions_.clear(); }
 
   /// Factorizations so far (a new one after each change of the matrix's values).
   int factorizations() const { return factorizations_; }
@@ -51,6 +84,13 @@ class FastMassSpring {
   void solve();
   // rhs_ = b0_ + h² J d for the directions d of the springs at p_ (the local step).
   void local_step();
+  // The resting contacts at the start of the step, their reactions warm-started (reactions_).
+  void find_supports(const State& in, const contacts::StageSupports& supports);
+  // One Uzawa update of the reactions from the iterate x_ (see above).
+  void update_reactions(const State& in, double h, const contacts::StageSupports& supports);
+  // After the last iteration: the held contacts (reaction ≠ 0) put where their reaction
+  // decided, on the collider (sticking) or on its surface (sliding).
+  void hold_supported(const State& in, double h, const contacts::StageSupports& supports);
 
   const Dynamics& dyn_;
   std::vector<int> reduced_;  // particle → index among free particles, −1 if pinned
@@ -71,9 +111,13 @@ class FastMassSpring {
   // the spare column n_free, never read), h² k and L0, and the scratch d and pull factor.
   std::vector<int> from_, to_, row_from_, row_to_;
   std::vector<double> weight_, rest_, dx_, dy_, dz_, pull_;
-  Eigen::Matrix3Xd p_;      // the iterate at every particle, 3×N
-  Eigen::Matrix3Xd force_;  // F_explicit, N, 3×N
-  Eigen::Matrix3Xd end_;    // pinned particles' x at t + h, 3×N
+  Eigen::Matrix3Xd p_;                               // the iterate at every particle, 3×N
+  Eigen::Matrix3Xd force_;                           // F_explicit, N, 3×N
+  Eigen::Matrix3Xd end_;                             // pinned particles' x at t + h, 3×N
+  std::vector<SupportReaction> reactions_;           // this step's resting contacts (see above)
+  std::vector<Eigen::Vector3d> normals_;             // their collider's outward normal at the start
+  std::vector<char> sliding_;                        // their last update left the static cone
+  std::vector<SupportReaction> previous_reactions_;  // scratch for the warm start
 };
 
 }  // namespace ressort
