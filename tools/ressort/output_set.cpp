@@ -165,9 +165,13 @@ bool path_within(const fs::path& path, const fs::path& dir) {
   return std::mismatch(d.begin(), d.end(), p.begin(), p.end()).first == d.end();
 }
 
+fs::path path_inside(const fs::path& path, const fs::path& dir) {
+  return normal(path).lexically_relative(normal(dir));
+}
+
 fs::path OutputSet::staged(const fs::path& path) const {
   if (!path_within(path, dir_)) return {};
-  const fs::path relative = normal(path).lexically_relative(normal(dir_));
+  const fs::path relative = path_inside(path, dir_);
   return relative == "." ? staging_ : staging_ / relative;
 }
 

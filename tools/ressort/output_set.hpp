@@ -94,6 +94,11 @@ std::vector<std::filesystem::path> staging_directories(const std::filesystem::pa
 /// True when `path` is `dir` or inside it, compared as absolute, normalized paths.
 bool path_within(const std::filesystem::path& path, const std::filesystem::path& dir);
 
+/// `path` relative to `dir` (compared as absolute, normalized paths): "." for `dir` itself;
+/// call it for a path within `dir` (path_within()).
+std::filesystem::path path_inside(const std::filesystem::path& path,
+                                  const std::filesystem::path& dir);
+
 /// Empty when `dir` may receive an output set (see OutputSet), else the reason, to follow
 /// "DIR: " in a message (e.g. "exists and is not a directory").
 std::string replaceable_output_dir(const std::filesystem::path& dir);

@@ -628,11 +628,7 @@ int run_command(const RunOptions& options) {
     c.base.tolerance = options.tolerance;
     c.base.checkpoint_every = options.checkpoint_every;
     if (!options.export_frames.empty()) {  // inside the output directory (prepare() checked)
-      const auto normal = [](const std::filesystem::path& x) {
-        return std::filesystem::absolute(x).lexically_normal();
-      };
-      c.base.export_frames =
-          normal(options.export_frames).lexically_relative(normal(p.out)).generic_string();
+      c.base.export_frames = path_inside(options.export_frames, p.out).generic_string();
       c.base.export_format = options.export_format;
     }
     c.stop_at_step = test_stop_step();
@@ -658,7 +654,10 @@ int resume_command(const ResumeOptions& options) {
     std::error_code ec;
     if (fs::exists(staging / checkpoint_name, ec)) stopped.push_back(staging);
   }
-  if (stopped.empty() && !fs::exists(dir / checkpoint_name)) {
+  // Or a run stopped by SIGINT or SIGTERM put its interrupted set in place with a checkpoint:
+  // a copy of it continues (the set stays as it is until the resumed one replaces it).
+  const bool interrupted_set = stopped.empty() && fs::exists(dir / checkpoint_name);
+  if (stopped.empty() && !interrupted_set) {
     return error(exit_bad_input,
                  fmt::format("resume {}: no checkpoint to resume (a run into it with "
                              "--checkpoint-every that stopped before its end leaves one)",
@@ -671,9 +670,6 @@ int resume_command(const ResumeOptions& options) {
                     "but the one to resume",
                     dir.string(), stopped.size(), stopped[0].string(), stopped[1].string()));
   }
-  // Or a run stopped by SIGINT or SIGTERM put its interrupted set in place with a checkpoint:
-  // a copy of it continues (the set stays as it is until the resumed one replaces it).
-  const bool interrupted_set = stopped.empty() && fs::exists(dir / checkpoint_name);
   const fs::path file = interrupted_set ? dir / checkpoint_name : stopped.front() / checkpoint_name;
   const auto bad = [&](const std::string& what) {
     return error(exit_bad_input, fmt::format("{}: {}", file.string(), what));
