@@ -9,6 +9,7 @@
 
 #include "networks.hpp"
 #include "ressort/compare/bullet_network.hpp"
+#include "ressort/compare/failure_monitor.hpp"
 #include "ressort/compare/metrics.hpp"
 #include "ressort/world.hpp"
 
@@ -229,6 +230,43 @@ TEST(BulletAgreement, ZeroGravityIsExactlyZero) {
     for (int n = 0; n < 100; ++n) net.step();
     EXPECT_EQ(net.state().x.col(0), Eigen::Vector3d::Zero()) << bullet_mode_name(mode);
   }
+}
+
+// A defect of Bullet 3.24 that the comparison shows as it is (compare/README.md §6, "The
+// deformable world's blow-up on cloth_on_floor.json"): in implicit mode the contact solve works
+// on an explicit step of the springs, so stiff springs (h² k / m = 13.9) blow up when they land.
+// The smallest reproduction: a 2×2 patch of that cloth (0.25 g particles, k = 200 N/m), its low
+// edge 4.6 mm above a floor with friction, falling at 1.8 m/s. At h = 1/240 s the failure
+// monitor stops it at step 4 (energy-rise; 0.0017 J to 0.47 J); at h = 1.5 ms (h² k / m = 1.8,
+// the README's workaround) it lands and every check passes for 0.025 s. If the first half fails,
+// Bullet has changed: the README's section is to be revised.
+TEST(BulletAgreement, DeformableImplicitBlowsUpWhenStiffSpringsLandAsDocumented) {
+  Model model;
+  model.mass = Eigen::VectorXd::Constant(4, 0.00025);
+  model.gravity = Eigen::Vector3d(0, -9.81, 0);
+  State start;
+  start.x.resize(3, 4);
+  start.x << 0.0, 0.025916, 0.0, 0.025916,  //
+      0.0046, 0.00917, 0.0046, 0.00917,     //
+      0.0, 0.0, 0.026316, 0.026316;
+  start.v = Eigen::Matrix3Xd::Zero(3, 4);
+  start.v.row(1).setConstant(-1.8);
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      model.springs.push_back({i, j, (start.x.col(j) - start.x.col(i)).norm(), 200.0, 0.02});
+  model.colliders.push_back(
+      Collider{Plane{Eigen::Vector3d::UnitY(), 0.0}, {0.5, 0.5, 0.0}, Eigen::Vector3d::Zero()});
+  const auto first_failure = [&](double h, int steps) {
+    BulletNetwork net(model, start, h, BulletMode::deformable_implicit);
+    FailureMonitor monitor(model, start);
+    for (int n = 1; n <= steps; ++n) {
+      net.step();
+      if (!monitor.check(net.link_model(), net.state())) return std::pair{n, monitor.status()};
+    }
+    return std::pair{0, RunStatus::ok};
+  };
+  EXPECT_EQ(first_failure(1.0 / 240.0, 6), std::pair(4, RunStatus::energy_rise));
+  EXPECT_EQ(first_failure(0.0015, 17), std::pair(0, RunStatus::ok));
 }
 
 }  // namespace
