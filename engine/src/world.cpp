@@ -1179,7 +1179,7 @@ Checkpoint World::checkpoint() const {
       out.history_acceleration = b.buffers.next_a;
     }
     if (b.implicit) out.warm_start = b.implicit->warm_start();
-    if (b.fast)
+    if (b.fast && w.settings.integrator == Integrator::fast_mass_spring)
       for (const FastMassSpring::SupportReaction& r : b.fast->support_reactions())
         out.support_reactions.push_back(
             {r.particle, r.collider, {r.reaction.x(), r.reaction.y(), r.reaction.z()}});
