@@ -64,14 +64,18 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
     per_column.segment<3>(3 * r).setConstant(3 * static_cast<int>(end - begin));
   }
   A_.resize(3 * nf, 3 * nf);
-  A_.reserve(per_column);
-  for (int r = 0; r < nf; ++r)
-    for (int q = 0; q < 3; ++q)
-      for (int k = first[static_cast<std::size_t>(r)]; k < unique_end[static_cast<std::size_t>(r)];
-           ++k)
-        for (int p = 0; p < 3; ++p)
-          A_.insert(3 * neighbours[static_cast<std::size_t>(k)] + p, 3 * r + q) = 0.0;
-  A_.makeCompressed();
+  // A body with every particle pinned has no unknowns: nothing to reserve or compress (Eigen's
+  // reserve of an empty pattern then makeCompressed() reads past its arrays, as ASan reports).
+  if (nf > 0) {
+    A_.reserve(per_column);
+    for (int r = 0; r < nf; ++r)
+      for (int q = 0; q < 3; ++q)
+        for (int k = first[static_cast<std::size_t>(r)];
+             k < unique_end[static_cast<std::size_t>(r)]; ++k)
+          for (int p = 0; p < 3; ++p)
+            A_.insert(3 * neighbours[static_cast<std::size_t>(k)] + p, 3 * r + q) = 0.0;
+    A_.makeCompressed();
+  }
 
   // Offsets of every block, so assembly writes values without searching.
   for (int r = 0; r < nf; ++r) diagonal_.push_back(block_offsets(r, r));
