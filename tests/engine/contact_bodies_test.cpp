@@ -88,9 +88,9 @@ TEST(ContactBodies, ClothDrapesOverASphereAndComesToRest) {
   // a fixed point of their steps too (before, they kept a residual of ~0.1 m g). Midpoint and
   // Heun at 0.5 ms: their damped stable step here is 0.82 ms. (Explicit Euler and taylor2 are
   // unstable at both.) Fast mass-spring holds its resting particles by reactions in its global
-  // step (integrators/fast_mass_spring.hpp; before, it kept 0.59 m g), with 20 local/global
-  // iterations: the fixed point of the default 10 is backward Euler's only to 2.7e-3 m g here,
-  // above the criterion (§8.5).
+  // step (integrators/fast_mass_spring.hpp; before, it kept 0.59 m g), at its default 10
+  // local/global iterations: started from x_n + h v_n, a body at rest is a fixed point of any
+  // number of them (from y, ten kept 2.7e-3 m g here, above the criterion of §8.5).
   const std::pair<Integrator, double> runs[] = {{Integrator::semi_implicit_euler, 1e-3},
                                                 {Integrator::implicit_euler, 1e-3},
                                                 {Integrator::stormer_verlet, 1e-3},
@@ -103,7 +103,6 @@ TEST(ContactBodies, ClothDrapesOverASphereAndComesToRest) {
     WorldSettings settings;
     settings.integrator = i;
     settings.dt = h;
-    settings.solver.local_global_iterations = 20;  // read by fast mass-spring only
     World w(model, State{x, Eigen::Matrix3Xd::Zero(3, n * n), 0.0, 0}, settings);
     bool rested = false;
     for (int step = 0; step < std::lround(10.0 / h) && !rested; ++step) {

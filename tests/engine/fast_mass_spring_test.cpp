@@ -81,19 +81,18 @@ double backward_euler_residual(const Model& model, const State& start, const Sta
 // Each local step minimizes g over the directions exactly and each global step over the
 // positions exactly, so g never increases from one iteration to the next (Liu et al. 2013 §4):
 // a step with k + 1 iterations ends at g no larger than with k, and the first at g no larger
-// than at its start, the inertial prediction y. The k-iteration runs share their
+// than at its start x_n + h v_n (the drift, §3.11). The k-iteration runs share their
 // first k iterations bit for bit, so only round-off in g's sum (~1e-15 of it) can blur the order:
 // 1e-12 relative.
 TEST(FastMassSpring, EveryIterationLowersTheObjective) {
   for (const double h : {1.0 / 240.0, 1.0 / 30.0}) {
-    // Before any iteration x = y, where g is h² E(y) (+ the drag term).
+    // Before any iteration x = x_n + h v_n, where g is ½ |h² g|²_M + h² E(x) + the drag term.
     World start_world = cloth(h, 1, 0.01, Integrator::fast_mass_spring);
     const State& s0 = start_world.state();
-    State y = s0;
-    for (int i = 0; i < y.x.cols(); ++i)
-      if (!start_world.model().is_pinned(i))
-        y.x.col(i) += h * s0.v.col(i) + h * h * *start_world.model().gravity;
-    double previous = objective(start_world.model(), s0, y, h);
+    State drift = s0;
+    for (int i = 0; i < drift.x.cols(); ++i)
+      if (!start_world.model().is_pinned(i)) drift.x.col(i) += h * s0.v.col(i);
+    double previous = objective(start_world.model(), s0, drift, h);
     for (int k = 1; k <= 30; ++k) {
       World w = cloth(h, k, 0.01, Integrator::fast_mass_spring);
       const State start = w.state();
@@ -107,7 +106,7 @@ TEST(FastMassSpring, EveryIterationLowersTheObjective) {
 
 // The iterates converge to backward Euler's solution: its residual falls with the iteration
 // count, to round-off given enough of them. Measured at h = 1/240 s: 0.30 after 1 iteration,
-// 1.7e-2 after 10, 3.6e-4 after 100, 6.9e-11 after 1,000, 3.1e-12 after 3,000 (linear
+// 1.8e-2 after 10, 3.4e-4 after 100, 5.1e-11 after 1,000, 2.8e-12 after 3,000 (linear
 // convergence, the cloth's floppy modes slowest). Round-off alone leaves ε |x| / (h² g) ≈
 // 2.2e-16 · 1 m / 1.7e-4 m ≈ 1.3e-12 in this relative residual, hence 1e-10 after 3,000.
 TEST(FastMassSpring, IteratesConvergeToBackwardEuler) {
@@ -128,9 +127,10 @@ TEST(FastMassSpring, IteratesConvergeToBackwardEuler) {
 // semi-implicit Euler's limit is 2: it is refused within a few steps). Converged (200
 // iterations), fast mass-spring is backward Euler, which dissipates here: the total energy falls
 // at every step (measured: 3.16 J to −0.99 J in 2 s as the cloth swings down and damps). With 10
-// iterations the step is not converged and nothing forbids a transient gain (measured: +2.8% in
-// the first two steps, +1 J between 1 s and 1.7 s), but it stays bounded: each step ends at
-// g(x') ≤ g(y) (previous test), so its elastic energy is at most the inertial prediction's.
+// iterations the step is not converged and nothing forbids a transient gain (measured: +3.9% in
+// the first two steps, +0.9 J between 0.9 s and 1.5 s), but it stays bounded: each step ends at
+// g(x') ≤ g(x_n + h v_n) (previous test), so its elastic energy is at most the drift's plus
+// the non-stiff ½ h² |F_explicit|²_M⁻¹ (engine/README.md §3.11).
 // Checked: finite, never above 1.2 E0, over 2 s (10 J of potential energy are available: the
 // cloth's weight over its 1 m fall, so a loose bound would not hold a blow-up back).
 TEST(FastMassSpring, StableFarBeyondTheExplicitLimit) {

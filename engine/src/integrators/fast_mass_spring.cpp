@@ -311,27 +311,20 @@ void FastMassSpring::step(Buffers& buf, const State& in, State& out, double h, i
     }
   }
 
-  // x⁰ = y, the inertial prediction with the explicit forces (Liu et al. 2013, §4.3); p_ holds
+  // x⁰ = x_n + h v_n, the drift without the explicit forces or the supports' reactions (Liu et
+  // al. 2013, §4.3, start from y): from it a body at rest is an exact fixed point of any number
+  // of iterations, where from y ten left drape.json 2.7e-3 m g away (engine/README.md §3.11).
+  // A translation does not turn the springs, so a free fall is still exact after one. p_ holds
   // it with the pinned particles at t + h. h² k and L0 are read here, once per step: a rest
   // length may change between steps without changing the matrix.
   p_ = end_;
-  for (std::size_t r = 0; r < free_.size(); ++r) {
-    const int i = free_[r];
-    x_.col(static_cast<Eigen::Index>(r)) =
-        in.x.col(i) + h * in.v.col(i) + h2 * force_.col(i) / model.mass[i];
-    p_.col(i) = x_.col(static_cast<Eigen::Index>(r));
-  }
+  for (std::size_t r = 0; r < free_.size(); ++r)
+    x_.col(static_cast<Eigen::Index>(r)) = end_.col(free_[r]);
   for (std::size_t t = 0; t < model.springs.size(); ++t) {
     weight_[t] = h2 * model.springs[t].stiffness;
     rest_[t] = model.springs[t].rest_length;
   }
-  // The resting contacts, with their last reactions in the prediction (the header).
-  find_supports(in, supports);
-  for (const SupportReaction& r : reactions_) {
-    const Eigen::Index row = reduced_[static_cast<std::size_t>(r.particle)];
-    x_.col(row) += r.reaction / model.mass[r.particle];
-    p_.col(r.particle) = x_.col(row);
-  }
+  find_supports(in, supports);  // the resting contacts, with their last reactions (the header)
   for (int k = 0; k < iterations; ++k) {
     // Local step: each spring's direction from the current iterate; global step: one solve,
     // with the supports' reactions.

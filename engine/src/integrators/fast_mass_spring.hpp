@@ -14,7 +14,9 @@
 // not only its component along the spring as the other integrators do. Taking the transverse
 // excess back explicitly is unstable once h c/m is large (engine/README.md §3.11). Every other
 // force (gravity, loads, inputs, wind, gravitation) is explicit, from the start state:
-// y = x_n + h v_n + h² M⁻¹ F_explicit(x_n, v_n).
+// y = x_n + h v_n + h² M⁻¹ F_explicit(x_n, v_n). The iterations start from x_n + h v_n, not
+// from y as in Liu et al.: from there a body at rest is an exact fixed point at any iteration
+// count (from y, ten iterations left 2.7e-3 m g on drape.json; engine/README.md §3.11).
 //
 // Supports: a particle resting on a collider at the start of the step (the stages' supports,
 // contacts::StageSupports) gets a reaction r (N·s², a position-level impulse: h² times the
@@ -27,7 +29,7 @@
 // (Richardson's step with M: M (A⁻¹)_CC ≤ I because A ≥ M, so it converges at any stiffness),
 // then r_n ≥ 0 (a support only pushes; r_n < 0 releases it) and |r_t| ≤ μs r_n, else
 // r_t = μd r_n along r_t (Coulomb: sliding). Once per step and not per local/global iteration:
-// the iterates restart from the inertial prediction y each step, and updates on them leave a
+// the iterates restart from x_n + h v_n each step, and updates on them left a
 // steady offset between a held particle and its support (2e-6 m on drape.json, whatever the
 // iteration count), while at a steady state of the per-step update δ = 0 exactly — a resting
 // body is then an exact fixed point. A contact whose reaction is not zero then holds exactly
