@@ -88,6 +88,16 @@ std::vector<ConvergenceOrder> convergence_orders(const std::vector<SweepPoint>& 
           "local orders from %.2f to %.2f: not yet asymptotic at the coarsest steps (add "
           "halvings)",
           lowest, highest);
+    // An error that does not fall with h: the scheme does not converge to the reference's
+    // solution. Fast mass-spring on a scene with spring damping is the known case: its damping
+    // is isotropic, another equation (engine/README.md §3.11; jelly_drop: err_max 0.32 at every
+    // step from 1 ms to 62.5 µs).
+    if (*o.order_max < 0.5)
+      o.note = detail::format(
+          "the error does not fall with h (order %.2f): this scheme does not converge to the "
+          "reference's solution (fast-mass-spring damps springs isotropically, engine/README.md "
+          "§3.11)",
+          *o.order_max);
     orders.push_back(o);
   }
   return orders;

@@ -6,6 +6,7 @@ add_executable(compare_tests
   classic_calibration_test.cpp
   reference_test.cpp
   compare_command_test.cpp
+  convergence_test.cpp
   body_contact_test.cpp
   bullet_bodies_test.cpp
 )

@@ -22,7 +22,9 @@ FrameWriter::FrameWriter(const std::filesystem::path& dir, const std::filesystem
       frames_(frames) {}
 
 void FrameWriter::write(const State& state, const Energy& energy) {
-  // One buffer per frame: a single write call per file instead of one per number.
+  // Rows formatted into a buffer handed over every 64 KiB: one write call per block instead of
+  // one per number, and a frame of a large body never held whole (7.5 MB for 65,536 particles).
+  constexpr std::size_t block = 64 * 1024;
   fmt::memory_buffer rows;
   for (Eigen::Index i = 0; i < state.x.cols(); ++i) {
     const auto x = state.x.col(i);
@@ -30,6 +32,10 @@ void FrameWriter::write(const State& state, const Energy& energy) {
     fmt::format_to(std::back_inserter(rows),
                    "{},{:.17g},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}\n", frames_,
                    state.t, i, x[0], x[1], x[2], v[0], v[1], v[2]);
+    if (rows.size() >= block) {
+      trajectory_.write({rows.data(), rows.size()});
+      rows.clear();
+    }
   }
   trajectory_.write({rows.data(), rows.size()});
   energy_.write(fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}\n", state.t, energy.kinetic,

@@ -1,4 +1,5 @@
 // The `ressort` command: subcommands over the engine and the scene files.
+#include <malloc.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -34,6 +35,11 @@ namespace {
 
 int main(int argc, char** argv) {
   std::set_new_handler(out_of_memory);
+  // glibc raises its mmap threshold to the size of each large block freed (up to 32 MiB): from
+  // then on a large body's arrays come from the heap, whose freed pages stay resident between
+  // live blocks. A fixed 128 KiB threshold keeps every large array in its own mapping, returned
+  // when freed: the peak of a 256² cloth's run 68 MB instead of 77 (engine/README.md §16).
+  mallopt(M_MMAP_THRESHOLD, 128 * 1024);
   CLI::App app{"Ressort: particle/spring networks, stepped by the integrators of the course",
                "ressort"};
   app.require_subcommand(1);

@@ -69,18 +69,20 @@ void PartialFile::fail(const char* what, int error) {
 void PartialFile::write(std::string_view text) {
   if (buffer_.size() + text.size() > buffer_size) flush();
   if (text.size() >= buffer_size) {
-    buffer_ = text;  // one large block: written at once, the buffer keeps its size
-    flush();
-    buffer_.shrink_to_fit();
-    buffer_.reserve(buffer_size);
+    write_through(text);  // one large block: written from where it is, not copied
     return;
   }
   buffer_.append(text);
 }
 
 void PartialFile::flush() {
-  const char* data = buffer_.data();
-  std::size_t left = buffer_.size();
+  write_through(buffer_);
+  buffer_.clear();
+}
+
+void PartialFile::write_through(std::string_view text) {
+  const char* data = text.data();
+  std::size_t left = text.size();
   while (left > 0) {
     const ssize_t n = ::write(fd_, data, left);
     if (n < 0 && errno == EINTR) continue;
@@ -89,7 +91,6 @@ void PartialFile::flush() {
     left -= static_cast<std::size_t>(n);
     written_ += static_cast<std::uint64_t>(n);
   }
-  buffer_.clear();
 }
 
 std::uint64_t PartialFile::sync() {

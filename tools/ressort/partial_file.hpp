@@ -52,6 +52,7 @@ class PartialFile {
 
  private:
   void flush();
+  void write_through(std::string_view text);  // to the file now, bypassing the buffer
   [[noreturn]] void fail(const char* what, int error);
 
   std::filesystem::path path_;

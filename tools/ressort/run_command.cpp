@@ -118,7 +118,8 @@ bool at_equilibrium(const scene::Scene& scene, const World& world, double tol) {
 
 /// Each body's place in the outputs and its last state.
 std::vector<BodySummary> body_summaries(const scene::Scene& scene, const World& world) {
-  const State state = scene::scene_state(scene, world);
+  State storage;
+  const State& state = scene::scene_state(scene, world, storage);
   std::vector<BodySummary> out;
   for (const scene::SceneBody& b : scene.bodies) {
     BodySummary s;
@@ -175,8 +176,9 @@ RunResult simulate(const scene::Scene& scene, World& world, const std::filesyste
   FrameWriter& writer = *frame_writer;
   // Every CSV frame is also a mesh frame (the same times).
   // Frames in the scene's numbering: every body's particles one after the other.
+  State storage;  // the frame in the scene's numbering, when the world has several bodies
   const auto write = [&] {
-    const State state = scene::scene_state(scene, world);
+    const State& state = scene::scene_state(scene, world, storage);
     writer.write(state, scene::scene_energy(scene, world));
     if (mesh_frames != nullptr) mesh_frames->write(state);
   };
@@ -329,11 +331,12 @@ void print_summary(const scene::Scene& scene, const World& world, const RunResul
 
 /// Warns on stderr, before the run starts, when dt exceeds the stable step predicted for the
 /// chosen integrator with the scene's damping (engine/README.md §6.1; all bodies together). The
-/// run still goes ahead: the guard stops it if it does blow up.
-void warn_if_unstable(const scene::Scene& scene, const World& world) {
-  const WorldSettings& s = world.settings();
+/// run still goes ahead: the guard stops it if it does blow up. Before the world is built, so
+/// that the check's work arrays and the world's are not held together (a 256² cloth: 14 MB).
+void warn_if_unstable(const scene::Scene& scene) {
+  const WorldSettings& s = scene.settings;
   if (scene.model.springs.empty() && !scene.model.gravitation) return;
-  const double omega = scene::scene_omega_max(scene, world);
+  const double omega = scene::scene_omega_max(scene);
   // One power iteration says whether dt is stable; the limit's search runs only when it is not.
   if (damped_step_is_stable(scene.model, scene.initial.x, s.integrator, omega, s.dt)) return;
   const std::optional<double> limit =
@@ -425,7 +428,7 @@ struct Prepared {
   int error = exit_ok;
 };
 
-Prepared prepare(const RunOptions& options) {
+Prepared prepare(const RunOptions& options, bool warn) {
   Prepared p;
   // Everything is validated before the disk is touched: bad input leaves no directory behind.
   try {
@@ -477,6 +480,7 @@ Prepared prepare(const RunOptions& options) {
       return p;
     }
   }
+  if (warn) warn_if_unstable(scene);
   try {
     p.world.emplace(scene::make_world(p.scene, scene.settings));
   } catch (const std::bad_alloc&) {
@@ -497,7 +501,6 @@ int execute(const RunOptions& options, Prepared& p, std::optional<Checkpointing>
   World& world = *p.world;
   const std::filesystem::path& out = p.out;
   const std::filesystem::path frames_dir(options.export_frames);
-  if (resumed == nullptr) warn_if_unstable(scene, world);
   const std::optional<double> tolerance =
       options.until_equilibrium ? std::optional<double>(options.tolerance) : std::nullopt;
   RunResult result;
@@ -610,7 +613,7 @@ int run_command(const RunOptions& options) {
   if (options.scene.empty()) {
     return error(exit_bad_input, "run: a SCENE file is required (or use --list-integrators)");
   }
-  Prepared p = prepare(options);
+  Prepared p = prepare(options, /*warn=*/true);
   if (p.error != exit_ok) return p.error;
   std::optional<Checkpointing> checkpointing;
   if (options.checkpoint_every > 0.0) {
@@ -699,7 +702,7 @@ int resume_command(const ResumeOptions& options) {
     run.export_frames = (dir / checkpoint.export_frames).lexically_normal().string();
     run.export_format = checkpoint.export_format;
   }
-  Prepared p = prepare(run);
+  Prepared p = prepare(run, /*warn=*/false);  // warned when the run started
   if (p.error != exit_ok) return p.error;
   // The scene as loaded names the files it was made from: the scene and its mesh files.
   try {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 
+#include "ressort/stability.hpp"
+
 namespace ressort::scene {
 
 bool bodies_collide(const Scene& scene) {
@@ -62,6 +64,12 @@ State scene_state(const Scene& scene, const World& world) {
   return s;
 }
 
+const State& scene_state(const Scene& scene, const World& world, State& storage) {
+  if (!needs_body_world(scene)) return world.state();
+  storage = scene_state(scene, world);
+  return storage;
+}
+
 void set_scene_state(const Scene& scene, World& world, const State& state) {
   if (!needs_body_world(scene)) {
     world.set_state(state);
@@ -109,6 +117,17 @@ double scene_omega_max(const Scene& scene, const World& world) {
   if (!needs_body_world(scene)) return world.omega_max();
   double omega = 0.0;
   for (const BodyId id : world.bodies()) omega = std::max(omega, world.omega_max(id));
+  return omega;
+}
+
+double scene_omega_max(const Scene& scene) {
+  // As the world computes it: World::omega_max() of the one-body world (the scene's model at
+  // its initial positions), or of each body added from its definition (to_model, as add_body).
+  if (!needs_body_world(scene))
+    return estimate_omega_max(scene.model, scene.initial.x).power_iteration;
+  double omega = 0.0;
+  for (const SceneBody& b : scene.bodies)
+    omega = std::max(omega, estimate_omega_max(to_model(b.def), b.def.positions).power_iteration);
   return omega;
 }
 

@@ -355,6 +355,17 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
       raw_quads.push_back({q, {raw_of_face[faces[0]], raw_of_face[faces[1]]}});
     }
   }
+  // What is kept of the file's scene: its meshes' names (for the groups). The rest is freed
+  // before the weld and the checks, so that assimp's copy of a large mesh (22 MB for a 256²
+  // quad cloth) is not held beside ours (engine/README.md §16, memory).
+  std::vector<std::string> mesh_names;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+    mesh_names.emplace_back(scene->mMeshes[m]->mName.C_Str());
+  scene = nullptr;
+  importer.FreeScene();
+  own_scene.reset();
+  polygons.reset();
+  sources = {};
   if (raw.empty()) {
     if (report.dropped_lines + report.dropped_points > 0) {
       fail(name, 0,
@@ -454,6 +465,7 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
       if (first_duplicate == raw.size()) first_duplicate = t;
     }
   }
+  faces_seen.clear();  // 48 bytes a triangle: not held through what follows
   if (!options.drop_degenerate) {
     // Lowering the weld tolerance is advice only when welding made the bad triangles.
     const std::string fix =
@@ -529,7 +541,7 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
   for (std::size_t t = 0, kept = 0; t < raw.size(); ++t) {
     if (!keep[t]) continue;
     const MeshInstance& instance = instances[static_cast<std::size_t>(raw[t].instance)];
-    const std::string mesh_name = scene->mMeshes[instance.mesh]->mName.C_Str();
+    const std::string& mesh_name = mesh_names[instance.mesh];
     add(mesh_name, surface.triangles[kept]);
     if (instance.node_name != mesh_name) add(instance.node_name, surface.triangles[kept]);
     ++kept;

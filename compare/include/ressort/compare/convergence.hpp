@@ -22,8 +22,9 @@ struct ConvergenceOrder {
   int halvings = 0;     ///< pairs averaged (at most kOrderHalvings)
   double dt_min = 0.0;  ///< the finest step of those pairs, s
   double dt_max = 0.0;  ///< the coarsest, s
-  /// why there is no order, or that the local orders of the pairs averaged disagree by more
-  /// than 0.5 (not yet asymptotic); "" otherwise
+  /// why there is no order, that the local orders of the pairs averaged disagree by more
+  /// than 0.5 (not yet asymptotic), or that the error does not fall with h (an order below
+  /// 0.5: the scheme converges to another solution); "" otherwise
   std::string note;
 };
 

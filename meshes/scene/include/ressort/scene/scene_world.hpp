@@ -41,6 +41,11 @@ World make_world(const Scene& scene, const WorldSettings& settings, const State&
 /// concatenated in scene order (time and step from the world). `world` is make_world(scene, ...).
 State scene_state(const Scene& scene, const World& world);
 
+/// scene_state() without a copy where there is nothing to join: the world's own state for a
+/// scene that make_world() gives a one-body world, else scene_state() written into `storage`.
+/// The reference is valid until the world steps or `storage` changes.
+const State& scene_state(const Scene& scene, const World& world, State& storage);
+
 /// Sets every body of `world` from `state` in the scene's numbering (World::set_state per body).
 void set_scene_state(const Scene& scene, World& world, const State& state);
 
@@ -58,5 +63,10 @@ Residual scene_residual(const Scene& scene, const World& world);
 /// The largest of the bodies' ω_max at the state they were added in, rad/s: the block-diagonal
 /// stiffness of bodies that do not act on each other has the largest frequency of its blocks.
 double scene_omega_max(const Scene& scene, const World& world);
+
+/// The same ω_max from the scene alone, before its world is built (the same estimate on the
+/// same model and positions, so the same bits): a check that runs first does not hold its
+/// work arrays beside the world's.
+double scene_omega_max(const Scene& scene);
 
 }  // namespace ressort::scene
