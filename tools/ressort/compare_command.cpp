@@ -160,11 +160,7 @@ int compare_command(const CompareOptions& options) {
   if (interrupted != 0) {
     for (const compare::RunSpec& r : result.not_run) fmt::print("not run     {}\n", r.id());
     fmt::print("interrupted {}\n", interruption);
-    std::fflush(stdout);
-    std::cerr << fmt::format(
-        "ressort: interrupted {}: wrote complete outputs of what was done in {}\n", interruption,
-        out.string());
-    return interrupted_exit_code(interrupted);
+    return end_interrupted(interrupted, interruption, "of what was done", out);
   }
   return exit_ok;
 }

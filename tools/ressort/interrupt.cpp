@@ -4,6 +4,8 @@
 
 #include <atomic>
 #include <csignal>
+#include <cstdio>
+#include <iostream>
 
 namespace ressort::cli {
 
@@ -46,5 +48,13 @@ std::string signal_name(int signal) {
 }
 
 int interrupted_exit_code(int signal) { return 128 + signal; }
+
+int end_interrupted(int signal, const std::string& interruption, std::string_view what,
+                    const std::filesystem::path& dir, std::string_view more) {
+  std::fflush(stdout);
+  std::cerr << fmt::format("ressort: interrupted {}: wrote complete outputs {} in {}{}\n",
+                           interruption, what, dir.string(), more);
+  return interrupted_exit_code(signal);
+}
 
 }  // namespace ressort::cli

@@ -551,13 +551,11 @@ int execute(const RunOptions& options, Prepared& p, std::optional<Checkpointing>
     return exit_blow_up;
   }
   if (result.interrupted != 0) {
-    std::cerr << fmt::format(
-        "ressort: interrupted {}: wrote complete outputs up to that frame in {}{}\n",
-        result.interruption, out.string(),
+    return end_interrupted(
+        result.interrupted, result.interruption, "up to that frame", out,
         result.resumable
             ? fmt::format(", with a checkpoint: `ressort resume {}` continues it", out.string())
             : "");
-    return interrupted_exit_code(result.interrupted);
   }
   return exit_ok;
 }

@@ -213,9 +213,7 @@ int stability_command(const StabilityOptions& options) {
   for (const std::filesystem::path& plot : plots) fmt::print("wrote {}\n", plot.string());
   if (interrupted != 0) {
     fmt::print("interrupted {}: stability.csv holds those\n", interruption);
-    std::cerr << fmt::format("ressort: interrupted {}: wrote complete outputs for them in {}\n",
-                             interruption, out.string());
-    return interrupted_exit_code(interrupted);
+    return end_interrupted(interrupted, interruption, "for them", out);
   }
   return exit_ok;
 }

@@ -341,10 +341,7 @@ int sweep_command(const SweepCommandOptions& options) {
   }
   if (interrupted != 0) {
     fmt::print("interrupted {}: work_precision.csv holds those\n", interruption);
-    std::fflush(stdout);
-    std::cerr << fmt::format("ressort: interrupted {}: wrote complete outputs for them in {}\n",
-                             interruption, out->string());
-    return interrupted_exit_code(interrupted);
+    return end_interrupted(interrupted, interruption, "for them", *out);
   }
   if (settings.shards > 1)
     fmt::print("shard {}/{}: join the shards with ressort sweep --merge DIR... --out DIR\n",
