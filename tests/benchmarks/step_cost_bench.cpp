@@ -3,12 +3,15 @@
 // shear springs, k = 1000 N/m, c = 0.05 N·s/m, gravity) stepped by semi-implicit Euler with the
 // guard on and off, beside a minimal hand-written loop of the same physics on flat arrays (springs
 // then the Euler update; no guard, no pins test, no contacts) — the floor a general engine can
-// approach. Implicit Euler at h = 1/240 s with its CG iterations, fast mass-spring at the same h.
+// approach. Every explicit scheme on one and two threads. Implicit Euler at h = 1/240 s with its
+// CG iterations, fast mass-spring at the same h.
 // Run: build/bin/step_cost_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only
 //      (add --benchmark_filter=threads for the thread counts)
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "networks.hpp"
@@ -54,6 +57,28 @@ void BM_SemiImplicit(benchmark::State& st) {
   for (auto _ : st)
     if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
   per_spring(st, static_cast<double>(world.model().springs.size()));
+}
+
+// Every explicit scheme on the same cloth, h = 2e-5 s, guard on, one and two threads
+// (integrator index: the order of `ressort --list-integrators`). Explicit Euler and the RK2
+// family gain energy at every step (engine/README.md §4): when the guard refuses a step the
+// world starts again from the initial state (counted in `restarts`), so the loop goes on
+// timing steps, not refusals.
+void BM_Explicit(benchmark::State& st) {
+  const auto integrator = static_cast<Integrator>(st.range(1));
+  World world = hanging_cloth(static_cast<int>(st.range(0)), integrator, 2e-5, true,
+                              static_cast<int>(st.range(2)));
+  const State initial = world.state();
+  double restarts = 0.0;
+  for (auto _ : st) {
+    if (!world.step().ok()) {
+      world = World(world.model(), initial, world.settings());
+      ++restarts;
+    }
+  }
+  per_spring(st, static_cast<double>(world.model().springs.size()));
+  st.counters["restarts"] = restarts;
+  st.SetLabel(std::string(integrator_name(integrator)));
 }
 
 // The same physics, hand-written: flat arrays of endpoints and constants, one reciprocal square
@@ -155,7 +180,23 @@ BENCHMARK(BM_SemiImplicit)
     ->Name("BM_SemiImplicit/threads")
     ->ArgNames({"n", "guard", "threads"})
     ->ArgsProduct({{64, 256}, {1}, {1, 2}})
+    ->UseRealTime()  // with two threads the main thread's CPU time is not the step's
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Explicit)
+    ->ArgNames({"n", "integrator", "threads"})
+    ->ArgsProduct({{32, 64, 256},
+                   {static_cast<std::int64_t>(Integrator::explicit_euler),
+                    static_cast<std::int64_t>(Integrator::semi_implicit_euler),
+                    static_cast<std::int64_t>(Integrator::stormer_verlet),
+                    static_cast<std::int64_t>(Integrator::leapfrog),
+                    static_cast<std::int64_t>(Integrator::taylor2),
+                    static_cast<std::int64_t>(Integrator::midpoint),
+                    static_cast<std::int64_t>(Integrator::heun),
+                    static_cast<std::int64_t>(Integrator::rk4)},
+                   {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+
 BENCHMARK(BM_HandLoop)
     ->ArgName("n")
     ->Arg(32)

@@ -107,6 +107,18 @@ TEST(TwoBodyScene, TheModelIsBothBodiesOneAfterTheOther) {
   EXPECT_FALSE(s.model.gravitation);
 }
 
+// A scene of one body: its world steps the scene's model, its state in the scene's numbering
+// is the world's own (no copy), and ω_max from the scene alone is the world's, bit for bit.
+TEST(OneBodyScene, ItsStateIsTheWorldsAndItsOmegaMaxTheSameWithoutAWorld) {
+  const Scene s = load_scene(fs::path(RESSORT_SCENES_DIR) / "hanging_cloth.json");
+  ASSERT_EQ(s.bodies.size(), 1u);
+  const World world = scene::make_world(s, s.settings);
+  State storage;
+  EXPECT_EQ(&scene::scene_state(s, world, storage), &world.state());
+  EXPECT_EQ(storage.x.cols(), 0);
+  EXPECT_EQ(scene::scene_omega_max(s), world.omega_max());
+}
+
 TEST(TwoBodyScene, ItsWorldHasBothBodiesAndReadsInTheScenesNumbering) {
   const Scene s = load_scene(test_scenes / "two_bodies.json");
   World world = scene::make_world(s, s.settings);
@@ -130,6 +142,13 @@ TEST(TwoBodyScene, ItsWorldHasBothBodiesAndReadsInTheScenesNumbering) {
   EXPECT_EQ(total.external, a.external + b.external);
   EXPECT_EQ(scene::scene_omega_max(s, world),
             std::max(world.omega_max(ids[0]), world.omega_max(ids[1])));
+  // From the scene alone, before a world is built (run's warning): the same bits.
+  EXPECT_EQ(scene::scene_omega_max(s), scene::scene_omega_max(s, world));
+  {
+    State storage;
+    EXPECT_EQ(&scene::scene_state(s, world, storage), &storage);  // joined: into the storage
+    EXPECT_EQ(storage.x, state.x);
+  }
 
   // Started from another state: every body from its own columns.
   State start = s.initial;
