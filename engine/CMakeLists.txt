@@ -8,6 +8,7 @@ add_library(ressort_engine
   src/definition.cpp
   src/energy.cpp
   src/guard.cpp
+  src/parallel.cpp
   src/integrator.cpp
   src/stability.cpp
   src/stability/damped_stable_step.cpp

@@ -4,6 +4,7 @@
 
 #include "forces/gravitation.hpp"
 #include "forces/springs.hpp"
+#include "parallel.hpp"
 
 namespace ressort {
 
@@ -41,11 +42,16 @@ void Dynamics::refresh() {
 void Dynamics::forces(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v, Eigen::Matrix3Xd& F,
                       double* elastic) const {
   ++evaluations_;
-  if (model_.viscous_drag != 0.0) {
-    F = state_independent_force_ - model_.viscous_drag * v;  // course: frottement visqueux
-  } else {
-    F = state_independent_force_;
-  }
+  F.resize(3, state_independent_force_.cols());
+  // Column by column, split over the spring pass's threads (parallel.hpp: the same bits).
+  parallel::for_columns(F.cols(), threads(), [&](Eigen::Index b, Eigen::Index k) {
+    if (model_.viscous_drag != 0.0) {  // course: frottement visqueux
+      F.middleCols(b, k) =
+          state_independent_force_.middleCols(b, k) - model_.viscous_drag * v.middleCols(b, k);
+    } else {
+      F.middleCols(b, k) = state_independent_force_.middleCols(b, k);
+    }
+  });
   springs_.add(model_.springs, x, v, F, elastic);
   if (model_.gravitation) forces::add_gravitation_forces(*model_.gravitation, model_.mass, x, F);
   if (loads_) {

@@ -8,6 +8,7 @@
 
 #include "forces/spring_pass.hpp"
 #include "loads.hpp"
+#include "parallel.hpp"
 #include "ressort/model.hpp"
 
 namespace ressort {
@@ -39,7 +40,9 @@ class Dynamics {
 
   /// Applies M⁻¹ column by column: a_i = F_i / m_i, and 0 for pinned particles.
   void scale_by_inverse_mass(Eigen::Matrix3Xd& m) const {
-    m.array().rowwise() *= inverse_mass_.transpose().array();
+    parallel::for_columns(m.cols(), threads(), [&](Eigen::Index b, Eigen::Index k) {
+      m.middleCols(b, k).array().rowwise() *= inverse_mass_.segment(b, k).transpose().array();
+    });
   }
 
   const Model& model() const { return model_; }

@@ -2,15 +2,21 @@
 
 #include "forces/gravitation.hpp"
 #include "forces/springs.hpp"
+#include "parallel.hpp"
+#include "particle_sums.hpp"
 
 namespace ressort {
 
 Energy compute_energy(const Model& model, const State& state) {
   Energy e;
-  // Plain loops: no temporaries, so the guard can call this every step without allocating.
-  for (Eigen::Index i = 0; i < state.x.cols(); ++i) {
-    e.kinetic += 0.5 * model.mass[i] * state.v.col(i).squaredNorm();
-    if (model.gravity) e.gravity -= model.mass[i] * model.gravity->dot(state.x.col(i));
+  // Chunk sums added in chunk order, as the guard's threaded pass adds them (particle_sums.hpp):
+  // the same bits on every thread count. Plain loops, no temporaries.
+  for (Eigen::Index c = 0; c < parallel::chunks(state.x.cols()); ++c) {
+    const Eigen::Index begin = c * parallel::kChunk;
+    const detail::ParticleSums s = detail::particle_sums(
+        model, state, begin, std::min(state.x.cols(), begin + parallel::kChunk));
+    e.kinetic += s.kinetic;
+    e.gravity += s.gravity;
   }
   complete_energy(model, state, e);
   return e;

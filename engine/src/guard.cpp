@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "format.hpp"
+#include "parallel.hpp"
+#include "particle_sums.hpp"
 #include "ressort/energy.hpp"
 #include "ressort/stability.hpp"
 
@@ -50,28 +53,70 @@ void BlowUpGuard::rebase(const Model& model, const State& state, double extra_lo
   energy_scale_ = guard_energy_scale(model, state, extra_load);
 }
 
+namespace {
+
+// One chunk of the guard's pass (parallel.hpp): its first offender, else its energy sums.
+struct ChunkVerdict {
+  StepOutcome outcome = StepOutcome::ok;
+  int particle = -1;
+  detail::ParticleSums sums;
+};
+
+ChunkVerdict check_chunk(const Model& model, const State& state, double max_coordinate, bool energy,
+                         Eigen::Index begin, Eigen::Index end) {
+  ChunkVerdict v;
+  for (Eigen::Index i = begin; i < end; ++i) {
+    if (!state.x.col(i).allFinite() || !state.v.col(i).allFinite()) {
+      v.outcome = StepOutcome::non_finite;
+    } else if (state.x.col(i).cwiseAbs().maxCoeff() > max_coordinate) {
+      v.outcome = StepOutcome::out_of_bounds;
+    }
+    if (v.outcome != StepOutcome::ok) {
+      v.particle = static_cast<int>(i);
+      return v;
+    }
+  }
+  if (energy) v.sums = detail::particle_sums(model, state, begin, end);
+  return v;
+}
+
+}  // namespace
+
 GuardVerdict BlowUpGuard::check(const Model& model, const State& state,
-                                std::optional<double> elastic) const {
+                                std::optional<double> elastic, int threads) const {
   GuardVerdict verdict;
   if (!settings_.enabled) return verdict;
-  // One pass over the particles: finiteness and bounds, stopping at the first offender, and the
-  // kinetic and gravity terms with compute_energy's arithmetic (the same value, bit for bit).
+  // One pass over the particles in chunks (parallel.hpp): finiteness and bounds, the first
+  // offender in particle order, and the kinetic and gravity terms with compute_energy's
+  // arithmetic (chunk sums in chunk order: the same value, bit for bit, on every thread count).
   const bool energy = settings_.energy_factor > 0.0;
+  const Eigen::Index n = state.x.cols();
   Energy e;
-  for (Eigen::Index i = 0; i < state.x.cols(); ++i) {
-    if (!state.x.col(i).allFinite() || !state.v.col(i).allFinite()) {
-      verdict.outcome = StepOutcome::non_finite;
-    } else if (state.x.col(i).cwiseAbs().maxCoeff() > settings_.max_coordinate) {
-      verdict.outcome = StepOutcome::out_of_bounds;
+  const auto judge = [&](const ChunkVerdict& c) {
+    if (c.outcome != StepOutcome::ok) {
+      verdict.outcome = c.outcome;
+      verdict.particle = c.particle;
+      return false;
     }
-    if (verdict.outcome != StepOutcome::ok) {
-      verdict.particle = static_cast<int>(i);
-      return verdict;
+    e.kinetic += c.sums.kinetic;
+    e.gravity += c.sums.gravity;
+    return true;
+  };
+  if (threads <= 1 || parallel::chunks(n) <= 1) {
+    for (Eigen::Index c = 0; c < parallel::chunks(n); ++c) {
+      const Eigen::Index begin = c * parallel::kChunk;
+      if (!judge(check_chunk(model, state, settings_.max_coordinate, energy, begin,
+                             std::min(n, begin + parallel::kChunk))))
+        return verdict;
     }
-    if (energy) {
-      e.kinetic += 0.5 * model.mass[i] * state.v.col(i).squaredNorm();
-      if (model.gravity) e.gravity -= model.mass[i] * model.gravity->dot(state.x.col(i));
-    }
+  } else {
+    std::vector<ChunkVerdict> chunks(static_cast<std::size_t>(parallel::chunks(n)));
+    parallel::for_chunks(n, threads, [&](Eigen::Index c, Eigen::Index begin, Eigen::Index end) {
+      chunks[static_cast<std::size_t>(c)] =
+          check_chunk(model, state, settings_.max_coordinate, energy, begin, end);
+    });
+    for (const ChunkVerdict& c : chunks)
+      if (!judge(c)) return verdict;
   }
   if (energy) {
     complete_energy(model, state, e, elastic);

@@ -440,7 +440,7 @@ struct World::Impl {
     for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
       Body* b = bodies[slot].body.get();
       if (!b) continue;
-      verdicts[slot] = b->guard.check(*b->model, b->next, finish_step(*b));
+      verdicts[slot] = b->guard.check(*b->model, b->next, finish_step(*b), b->dynamics->threads());
       if (!b->collision.with_bodies) continue;
       energy += verdicts[slot].energy;
       reference += b->guard.reference_energy();

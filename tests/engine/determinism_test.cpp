@@ -2,10 +2,13 @@
 // model is shared read-only between worlds.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "forces/spring_pass.hpp"
 #include "networks.hpp"
+#include "ressort/energy.hpp"
+#include "ressort/guard.hpp"
 
 namespace ressort {
 namespace {
@@ -85,19 +88,23 @@ TEST(Determinism, SpringPassIsBitIdenticalOnEveryThreadCount) {
   }
 }
 
-// Every integrator steps a 64×64 cloth (16,002 springs: split on up to 7 threads) to the same
-// states bit for bit on 1, 2 and 3 threads (WorldSettings::threads).
+// Every integrator steps a 72×72 cloth (5,184 particles: two chunks of the particle passes,
+// 4,096 and 1,088, parallel.hpp; 20,306 springs: the spring pass split on up to 9 threads), with
+// drag, to the same states and energies bit for bit on 1, 2 and 3 threads
+// (WorldSettings::threads).
 TEST(Determinism, EveryIntegratorIsBitIdenticalOnEveryThreadCount) {
+  constexpr int n = 72;
   for (Integrator i : all_integrators()) {
     std::vector<World> worlds;
     for (int threads : {1, 2, 3}) {
       Model model;
       State state;
-      state.x = test::add_cloth_grid(model, 64, 1.0, 0.0, 1.0, 1000.0, 0.05, false);
+      state.x = test::add_cloth_grid(model, n, 1.0, 0.0, 1.0, 1000.0, 0.05, false);
       state.v = Eigen::Matrix3Xd::Zero(3, state.x.cols());
       model.pinned.assign(static_cast<std::size_t>(state.x.cols()), false);
-      model.pinned[0] = model.pinned[63] = true;
+      model.pinned[0] = model.pinned[n - 1] = true;
       model.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
+      model.viscous_drag = 1e-4;
       WorldSettings settings;
       settings.integrator = i;
       settings.dt = 2e-5;
@@ -111,7 +118,36 @@ TEST(Determinism, EveryIntegratorIsBitIdenticalOnEveryThreadCount) {
           << integrator_name(i) << ", " << k + 1 << " threads";
       EXPECT_TRUE((worlds[k].state().v.array() == worlds[0].state().v.array()).all())
           << integrator_name(i) << ", " << k + 1 << " threads";
+      EXPECT_EQ(worlds[k].energy().total(), worlds[0].energy().total())
+          << integrator_name(i) << ", " << k + 1 << " threads";
     }
+  }
+}
+
+// The guard's pass over the particles in chunks (parallel.hpp): on 1, 2 and 3 threads the same
+// verdict, the same first offender and, bit for bit, compute_energy's energy (the chunk sums in
+// chunk order), on a state of three chunks.
+TEST(Determinism, TheGuardsPassIsTheSameOnEveryThreadCount) {
+  Model model;
+  State state;
+  state.x = test::add_cloth_grid(model, 100, 1.0, 0.0, 1.0, 1000.0, 0.05, false);  // 10,000
+  state.v = Eigen::Matrix3Xd::Random(3, state.x.cols());
+  model.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
+  GuardSettings settings;
+  const BlowUpGuard guard(model, state, settings);
+  const double expected = compute_energy(model, state).total();
+  for (int threads : {1, 2, 3}) {
+    const GuardVerdict v = guard.check(model, state, std::nullopt, threads);
+    EXPECT_EQ(v.outcome, StepOutcome::ok) << threads;
+    EXPECT_EQ(v.energy, expected) << threads << " threads";
+  }
+  // Offenders in the second and third chunks: the first in particle order is named.
+  state.x(1, 9000) = std::numeric_limits<double>::quiet_NaN();
+  state.x(0, 5000) = 1e12;
+  for (int threads : {1, 2, 3}) {
+    const GuardVerdict v = guard.check(model, state, std::nullopt, threads);
+    EXPECT_EQ(v.outcome, StepOutcome::out_of_bounds) << threads;
+    EXPECT_EQ(v.particle, 5000) << threads << " threads";
   }
 }
 

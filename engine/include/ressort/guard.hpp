@@ -59,10 +59,11 @@ class BlowUpGuard {
               double extra_load = 0.0);
 
   /// Verdict on `state` (the result of a step): non-finite, then out of bounds, then energy, in
-  /// one pass over the particles. `elastic`: the springs' energy at state.x, J, when the step's
-  /// force pass already computed it (World does); otherwise a pass over the springs adds it.
+  /// one pass over the particles, split over up to `threads` threads (the same verdict and
+  /// energy on every count). `elastic`: the springs' energy at state.x, J, when the step's force
+  /// pass already computed it (World does); otherwise a pass over the springs adds it.
   GuardVerdict check(const Model& model, const State& state,
-                     std::optional<double> elastic = std::nullopt) const;
+                     std::optional<double> elastic = std::nullopt, int threads = 1) const;
   /// Makes `state` the new energy reference (after an input that did work on the network).
   void rebase(const Model& model, const State& state, double extra_load = 0.0);
   /// Sets E_ref and E_scale (J) as a checkpoint recorded them (World::restore).

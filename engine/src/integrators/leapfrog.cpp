@@ -1,4 +1,5 @@
 #include "integrators/integrators.hpp"
+#include "parallel.hpp"
 
 namespace ressort {
 
@@ -23,11 +24,20 @@ void leapfrog_step(const Dynamics& dyn, Buffers& buf, const State& in, State& ou
   } else {
     v_half += h * buf.next_a;
   }
-  out.x = in.x + h * v_half;
-  buf.vs = v_half + (0.5 * h) * buf.next_a;
+  const Eigen::Index n = in.x.cols();
+  out.x.resize(3, n);
+  out.v.resize(3, n);
+  buf.vs.resize(3, n);
+  // Column by column, split over the spring pass's threads (parallel.hpp: the same bits).
+  parallel::for_columns(n, dyn.threads(), [&](Eigen::Index b, Eigen::Index k) {
+    out.x.middleCols(b, k) = in.x.middleCols(b, k) + h * v_half.middleCols(b, k);
+    buf.vs.middleCols(b, k) = v_half.middleCols(b, k) + (0.5 * h) * buf.next_a.middleCols(b, k);
+  });
   if (supports.project(in, out.x, buf.vs, h) > 0) buf.history_valid = false;
   dyn.acceleration(out.x, buf.vs, buf.next_a, buf.want_elastic ? &buf.elastic : nullptr);
-  out.v = v_half + (0.5 * h) * buf.next_a;
+  parallel::for_columns(n, dyn.threads(), [&](Eigen::Index b, Eigen::Index k) {
+    out.v.middleCols(b, k) = v_half.middleCols(b, k) + (0.5 * h) * buf.next_a.middleCols(b, k);
+  });
 }
 
 }  // namespace ressort

@@ -1,4 +1,5 @@
 #include "integrators/integrators.hpp"
+#include "parallel.hpp"
 
 namespace ressort {
 
@@ -8,8 +9,14 @@ namespace ressort {
 void semi_implicit_euler_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out,
                               double h) {
   if (!buf.has_start(dyn)) dyn.acceleration(in.x, in.v, buf.a);
-  out.v = in.v + h * buf.a;
-  out.x = in.x + h * out.v;
+  const Eigen::Index n = in.x.cols();
+  out.x.resize(3, n);
+  out.v.resize(3, n);
+  // Column by column, so split over the spring pass's threads (parallel.hpp: the same bits).
+  parallel::for_columns(n, dyn.threads(), [&](Eigen::Index b, Eigen::Index k) {
+    out.v.middleCols(b, k) = in.v.middleCols(b, k) + h * buf.a.middleCols(b, k);
+    out.x.middleCols(b, k) = in.x.middleCols(b, k) + h * out.v.middleCols(b, k);
+  });
 }
 
 }  // namespace ressort

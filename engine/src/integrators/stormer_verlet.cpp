@@ -1,4 +1,5 @@
 #include "integrators/integrators.hpp"
+#include "parallel.hpp"
 
 namespace ressort {
 
@@ -23,12 +24,21 @@ void stormer_verlet_step(const Dynamics& dyn, Buffers& buf, const State& in, Sta
     delta = h * in.v - (0.5 * h * h) * buf.next_a;  // x0 − x(−h)
     buf.history_valid = true;
   }
-  delta += (h * h) * buf.next_a;  // buf.next_a holds a(t)
-  out.x = in.x + delta;
-  buf.vs = delta / h + (0.5 * h) * buf.next_a;
+  const Eigen::Index n = in.x.cols();
+  out.x.resize(3, n);
+  out.v.resize(3, n);
+  buf.vs.resize(3, n);
+  // Column by column, split over the spring pass's threads (parallel.hpp: the same bits).
+  parallel::for_columns(n, dyn.threads(), [&](Eigen::Index b, Eigen::Index k) {
+    delta.middleCols(b, k) += (h * h) * buf.next_a.middleCols(b, k);  // buf.next_a holds a(t)
+    out.x.middleCols(b, k) = in.x.middleCols(b, k) + delta.middleCols(b, k);
+    buf.vs.middleCols(b, k) = delta.middleCols(b, k) / h + (0.5 * h) * buf.next_a.middleCols(b, k);
+  });
   if (supports.project(in, out.x, buf.vs, h) > 0) buf.history_valid = false;
   dyn.acceleration(out.x, buf.vs, buf.next_a, buf.want_elastic ? &buf.elastic : nullptr);
-  out.v = delta / h + (0.5 * h) * buf.next_a;
+  parallel::for_columns(n, dyn.threads(), [&](Eigen::Index b, Eigen::Index k) {
+    out.v.middleCols(b, k) = delta.middleCols(b, k) / h + (0.5 * h) * buf.next_a.middleCols(b, k);
+  });
 }
 
 }  // namespace ressort
