@@ -29,9 +29,9 @@
 // (Richardson's step with M: M (A⁻¹)_CC ≤ I because A ≥ M, so it converges at any stiffness),
 // then r_n ≥ 0 (a support only pushes; r_n < 0 releases it) and |r_t| ≤ μs r_n, else
 // r_t = μd r_n along r_t (Coulomb: sliding). Once per step and not per local/global iteration:
-// the iterates restart from x_n + h v_n each step, and updates on them left a
-// steady offset between a held particle and its support (2e-6 m on drape.json, whatever the
-// iteration count), while at a steady state of the per-step update δ = 0 exactly — a resting
+// the iterates restart each step, and updates on them left a steady offset between a held
+// particle and its support (2e-6 m on drape.json whatever the iteration count, measured when
+// they restarted from y), while at a steady state of the per-step update δ = 0 exactly — a resting
 // body is then an exact fixed point. A contact whose reaction is not zero then holds exactly
 // what it decided: a sticking particle stays put relative to its collider, a sliding one keeps
 // only its tangential motion. The step's own projection follows as for every integrator, and
