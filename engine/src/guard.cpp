@@ -86,9 +86,10 @@ GuardVerdict BlowUpGuard::check(const Model& model, const State& state,
                                 std::optional<double> elastic, int threads) const {
   GuardVerdict verdict;
   if (!settings_.enabled) return verdict;
-  // One pass over the particles in chunks (parallel.hpp): finiteness and bounds, the first
-  // offender in particle order, and the kinetic and gravity terms with compute_energy's
-  // arithmetic (chunk sums in chunk order: the same value, bit for bit, on every thread count).
+  // The particles in chunks (parallel.hpp), each read twice while it is in cache: finiteness
+  // and bounds, the first offender in particle order, then the kinetic and gravity terms with
+  // compute_energy's arithmetic (chunk sums in chunk order: the same value, bit for bit, on
+  // every thread count).
   const bool energy = settings_.energy_factor > 0.0;
   const Eigen::Index n = state.x.cols();
   Energy e;
