@@ -38,7 +38,7 @@ ressort_discover_tests(engine_tests HEAVY DampedStableStep.MatchesTheExactSpectr
                                     GoldenHashes.*)
 
 # The portable build against a CPU-tuned one (engine/README.md §11): the engine's sources
-# compiled again for this machine's CPU (-march=native: AVX2 and FMA here, where Eigen works in
+# compiled again for this machine's CPU (-march=native: AVX2 and FMA, or AVX-512, where Eigen works in
 # packets of 4 instead of 2) and the golden hashes checked against the same table. On in the
 # release preset (RESSORT_TUNED_CHECK); its test is labelled heavy like the portable one.
 option(RESSORT_TUNED_CHECK "Also build the engine for this CPU and check its golden hashes" OFF)
@@ -53,11 +53,14 @@ if(RESSORT_TUNED_CHECK)
     get_target_property(_value ressort_engine ${_property})
     set_target_properties(ressort_engine_tuned PROPERTIES ${_property} "${_value}")
   endforeach()
-  target_compile_options(ressort_engine_tuned PRIVATE -march=native)
+  # On a CPU with AVX-512, GCC 12 flags its own intrinsics (the self-initialized __Y of
+  # _mm256_undefined_pd in avxintrin.h) inlined into Eigen's AVX-512 reductions as "may be used
+  # uninitialized": a false positive inside the compiler's header, not in this code.
+  target_compile_options(ressort_engine_tuned PRIVATE -march=native -Wno-maybe-uninitialized)
   target_include_directories(ressort_engine_tuned PUBLIC ${PROJECT_SOURCE_DIR}/engine/include)
   target_link_libraries(ressort_engine_tuned INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
   add_executable(golden_hashes_tuned_tests golden_hashes_test.cpp)
-  target_compile_options(golden_hashes_tuned_tests PRIVATE -march=native)
+  target_compile_options(golden_hashes_tuned_tests PRIVATE -march=native -Wno-maybe-uninitialized)
   target_include_directories(golden_hashes_tuned_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(golden_hashes_tuned_tests PRIVATE ressort_engine_tuned GTest::gtest_main
                         ressort_warnings)
