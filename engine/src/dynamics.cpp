@@ -95,9 +95,13 @@ void Dynamics::acceleration(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v
 void Dynamics::acceleration_derivative(const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
                                        const Eigen::Matrix3Xd& dx, const Eigen::Matrix3Xd& dv,
                                        Eigen::Matrix3Xd& out) const {
-  out.setZero();
-  if (model_.viscous_drag != 0.0) out -= model_.viscous_drag * dv;
-  forces::add_spring_jacobian_product(model_.springs, x, v, dx, dv, out);
+  // Column by column, split over the spring pass's threads (parallel.hpp: the same bits).
+  parallel::for_columns(out.cols(), threads(), [&](Eigen::Index b, Eigen::Index k) {
+    out.middleCols(b, k).setZero();
+    if (model_.viscous_drag != 0.0)
+      out.middleCols(b, k) -= model_.viscous_drag * dv.middleCols(b, k);
+  });
+  springs_.add_jacobian_product(model_.springs, x, v, dx, dv, out);
   if (model_.gravitation) {
     forces::add_gravitation_jacobian_product(*model_.gravitation, model_.mass, x, dx, out);
   }

@@ -2,11 +2,13 @@
 // model is shared read-only between worlds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <random>
 
 #include "forces/spring_pass.hpp"
 #include "networks.hpp"
+#include "parallel.hpp"
 #include "ressort/energy.hpp"
 #include "ressort/guard.hpp"
 
@@ -47,11 +49,12 @@ TEST(Determinism, OneStepMethodsRestartExactly) {
   }
 }
 
-// The threaded spring pass gathers each particle's springs in the order the one-thread pass
+// The threaded spring pass adds each particle's springs in the order the one-thread pass
 // scatters them (engine/README.md §16), so forces and energy are equal bit for bit, on a network
-// of random springs with a zero-length and a degenerate one among them.
+// of random springs over four chunks of particles (nearly every spring between two chunks, each
+// computed by both), with a zero-length and a degenerate one among them.
 TEST(Determinism, SpringPassIsBitIdenticalOnEveryThreadCount) {
-  const int n = 3000;
+  const int n = 3 * static_cast<int>(parallel::kChunk) + 100;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::uniform_int_distribution<int> pick(0, n - 1);
@@ -79,7 +82,7 @@ TEST(Determinism, SpringPassIsBitIdenticalOnEveryThreadCount) {
   for (int threads : {2, 3, 5}) {
     forces::SpringPass pass;
     pass.prepare(springs, n, threads);
-    EXPECT_EQ(pass.threads(), threads);
+    EXPECT_EQ(pass.threads(), std::min(threads, 4));  // one thread per chunk at most
     Eigen::Matrix3Xd many = start;
     double e = 0.0;
     pass.add(springs, x, v, many, &e);
@@ -88,9 +91,9 @@ TEST(Determinism, SpringPassIsBitIdenticalOnEveryThreadCount) {
   }
 }
 
-// Every integrator steps a 72×72 cloth (5,184 particles: two chunks of the particle passes,
-// 4,096 and 1,088, parallel.hpp; 20,306 springs: the spring pass split on up to 9 threads), with
-// drag, to the same states and energies bit for bit on 1, 2 and 3 threads
+// Every integrator steps a 72×72 cloth (5,184 particles: two chunks, 4,096 and 1,088,
+// parallel.hpp, for the particle passes and the spring pass, the rows between them computed by
+// both), with drag, to the same states and energies bit for bit on 1, 2 and 3 threads
 // (WorldSettings::threads).
 TEST(Determinism, EveryIntegratorIsBitIdenticalOnEveryThreadCount) {
   constexpr int n = 72;

@@ -66,7 +66,8 @@ struct WorldSettings {
   GuardSettings guard;    ///< checks after each step
   BlowUpPolicy policy = BlowUpPolicy::refuse;  ///< what a refused step does
   /// Threads a body's force pass may use (≥ 1). Results are bit-identical for every count
-  /// (engine/README.md §16); only bodies of many springs are split.
+  /// (engine/README.md §16); only bodies of more than 4,096 particles are split (a chunk per
+  /// thread at most).
   int threads = 1;
 };
 

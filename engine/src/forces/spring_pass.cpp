@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "forces/springs.hpp"
+#include "parallel.hpp"
+
 namespace ressort::forces {
 
 namespace {
@@ -62,30 +65,76 @@ double scatter(std::span<const Spring> springs, const double* X, const double* V
   return total + block;
 }
 
+// F_i += f, F_j −= f for every spring of one chunk's list (see the header) whose end the
+// chunk holds, f from term(k, s, owns_i, f).
+template <class Term>
+void add_list(std::span<const std::uint32_t> list, std::span<const Spring> springs, double* F,
+              Term&& term) {
+  for (const std::uint32_t code : list) {
+    const std::size_t k = code >> 2;
+    const Spring& s = springs[k];
+    double f[3];
+    term(k, s, (code & 1u) != 0, f);
+    if (code & 1u) {
+      double* Fi = F + 3 * s.i;
+      Fi[0] += f[0];
+      Fi[1] += f[1];
+      Fi[2] += f[2];
+    }
+    if (code & 2u) {
+      double* Fj = F + 3 * s.j;
+      Fj[0] -= f[0];
+      Fj[1] -= f[1];
+      Fj[2] -= f[2];
+    }
+  }
+}
+
 }  // namespace
 
 void SpringPass::prepare(std::span<const Spring> springs, int particles, int threads) {
-  const int most = static_cast<int>(springs.size() / static_cast<std::size_t>(kBlock));
-  threads_ = std::max(1, std::min(threads, most));
+  const auto chunks = static_cast<int>(parallel::chunks(particles));
+  // A spring's code 4 s + 3 must fit in 32 bits; beyond, the pass stays on one thread.
+  const bool fits = springs.size() < (std::size_t{1} << 30);
+  threads_ = fits ? std::max(1, std::min(threads, chunks)) : 1;
   first_.clear();
   incident_.clear();
+  energy_.clear();
+  block_energy_.clear();
   if (threads_ == 1) return;
-  // Counting sort of the (particle, spring) incidences by particle, springs in increasing order.
-  first_.assign(static_cast<std::size_t>(particles) + 1, 0);
+  // Counting sort of the (chunk, spring) incidences by chunk, springs in increasing order.
+  const auto chunk = [](int p) { return static_cast<std::size_t>(p / parallel::kChunk); };
+  first_.assign(static_cast<std::size_t>(chunks) + 1, 0);
   for (const Spring& s : springs) {
-    ++first_[static_cast<std::size_t>(s.i) + 1];
-    ++first_[static_cast<std::size_t>(s.j) + 1];
+    ++first_[chunk(s.i) + 1];
+    if (chunk(s.j) != chunk(s.i)) ++first_[chunk(s.j) + 1];
   }
-  for (std::size_t p = 0; p < static_cast<std::size_t>(particles); ++p) first_[p + 1] += first_[p];
-  incident_.resize(2 * springs.size());
-  std::vector<int> next(first_.begin(), first_.end() - 1);
+  for (std::size_t c = 0; c < static_cast<std::size_t>(chunks); ++c) first_[c + 1] += first_[c];
+  incident_.resize(first_.back());
+  std::vector<std::size_t> next(first_.begin(), first_.end() - 1);
   for (std::size_t k = 0; k < springs.size(); ++k) {
-    const int s = static_cast<int>(k);
-    incident_[static_cast<std::size_t>(next[static_cast<std::size_t>(springs[k].i)]++)] = 2 * s;
-    incident_[static_cast<std::size_t>(next[static_cast<std::size_t>(springs[k].j)]++)] = 2 * s + 1;
+    const std::size_t ci = chunk(springs[k].i), cj = chunk(springs[k].j);
+    const auto code = static_cast<std::uint32_t>(4 * k);
+    if (ci == cj) {
+      incident_[next[ci]++] = code | 3u;
+    } else {
+      incident_[next[ci]++] = code | 1u;
+      incident_[next[cj]++] = code | 2u;
+    }
   }
-  force_.resize(3, static_cast<Eigen::Index>(springs.size()));
-  block_energy_.assign((springs.size() + kBlock - 1) / kBlock, 0.0);
+  energy_.resize(springs.size());
+  block_energy_.resize((springs.size() + kBlock - 1) / kBlock);
+}
+
+template <class Term>
+void SpringPass::add_owned(std::span<const Spring> springs, double* F, Term&& term) const {
+  const int chunks = static_cast<int>(first_.size()) - 1;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int c = 0; c < chunks; ++c) {
+    const std::span<const std::uint32_t> list(incident_.data() + first_[c],
+                                              first_[c + 1] - first_[c]);
+    add_list(list, springs, F, term);
+  }
 }
 
 void SpringPass::add(std::span<const Spring> springs, const Eigen::Matrix3Xd& x,
@@ -98,50 +147,52 @@ void SpringPass::add(std::span<const Spring> springs, const Eigen::Matrix3Xd& x,
     if (elastic) *elastic = e;
     return;
   }
+  if (!elastic) {
+    add_owned(springs, F.data(), [&](std::size_t, const Spring& s, bool, double* f) {
+      spring_kernel<false>(s, X, V, f);
+    });
+    return;
+  }
+  double* E = energy_.data();
+  add_owned(springs, F.data(), [&](std::size_t k, const Spring& s, bool owns_i, double* f) {
+    const double e = spring_kernel<true>(s, X, V, f);
+    if (owns_i) E[k] = e;  // once per spring
+  });
   const int blocks = static_cast<int>(block_energy_.size());
   const std::size_t n = springs.size();
-  double* S = force_.data();
-  const bool energy = elastic != nullptr;
-#pragma omp parallel num_threads(threads_)
-  {
-#pragma omp for schedule(static)
-    for (int b = 0; b < blocks; ++b) {
-      const std::size_t begin = static_cast<std::size_t>(b) * kBlock;
-      const std::size_t end = std::min(n, begin + kBlock);
-      double e = 0.0;
-      for (std::size_t k = begin; k < end; ++k) {
-        e += energy ? spring_kernel<true>(springs[k], X, V, S + 3 * k)
-                    : spring_kernel<false>(springs[k], X, V, S + 3 * k);
-      }
-      block_energy_[static_cast<std::size_t>(b)] = e;
-    }
-    // The implicit barrier of `omp for`: every spring's force is written before the gather.
-    double* Fd = F.data();
-    const int particles = static_cast<int>(first_.size()) - 1;
-#pragma omp for schedule(static)
-    for (int p = 0; p < particles; ++p) {
-      double* Fp = Fd + 3 * p;
-      for (int e = first_[static_cast<std::size_t>(p)]; e < first_[static_cast<std::size_t>(p) + 1];
-           ++e) {
-        const int code = incident_[static_cast<std::size_t>(e)];
-        const double* f = S + 3 * (code >> 1);
-        if (code & 1) {  // p is the spring's j: the opposite force
-          Fp[0] -= f[0];
-          Fp[1] -= f[1];
-          Fp[2] -= f[2];
-        } else {
-          Fp[0] += f[0];
-          Fp[1] += f[1];
-          Fp[2] += f[2];
-        }
-      }
-    }
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int b = 0; b < blocks; ++b) {
+    const std::size_t begin = static_cast<std::size_t>(b) * kBlock;
+    const std::size_t end = std::min(n, begin + kBlock);
+    double e = 0.0;
+    for (std::size_t k = begin; k < end; ++k) e += E[k];
+    block_energy_[static_cast<std::size_t>(b)] = e;
   }
-  if (elastic) {
-    double total = 0.0;
-    for (double e : block_energy_) total += e;
-    *elastic = total;
+  double total = 0.0;
+  for (double e : block_energy_) total += e;
+  *elastic = total;
+}
+
+void SpringPass::add_jacobian_product(std::span<const Spring> springs, const Eigen::Matrix3Xd& x,
+                                      const Eigen::Matrix3Xd& v, const Eigen::Matrix3Xd& dx,
+                                      const Eigen::Matrix3Xd& dv, Eigen::Matrix3Xd& out) const {
+  const auto term = [&](const Spring& s, double* f) {
+    const Eigen::Vector3d d = spring_jacobian_product(s, x, v, dx, dv);
+    f[0] = d[0];
+    f[1] = d[1];
+    f[2] = d[2];
+  };
+  if (threads_ == 1) {
+    for (const Spring& s : springs) {
+      double f[3];
+      term(s, f);
+      out.col(s.i) += Eigen::Map<const Eigen::Vector3d>(f);
+      out.col(s.j) -= Eigen::Map<const Eigen::Vector3d>(f);
+    }
+    return;
   }
+  add_owned(springs, out.data(),
+            [&](std::size_t, const Spring& s, bool, double* f) { term(s, f); });
 }
 
 }  // namespace ressort::forces

@@ -3,14 +3,16 @@
 // and dashpot force added to F, and, when asked, the springs' elastic energy from the same
 // lengths — so the blow-up guard needs no second pass over the springs.
 //
-// On one thread the forces are scattered spring by spring. On several (OpenMP) the pass is two
-// loops: each spring's force into a per-spring buffer (split over springs), then each particle
-// gathers its incident springs' forces in increasing spring order (split over particles). A
-// particle's sum then adds the same terms in the same order as the scattered loop, so the
-// forces are bit-identical for every thread count. The energy is summed in fixed blocks of
-// springs, block by block in order, on every path.
+// On one thread the forces are scattered spring by spring. On several (OpenMP) each thread owns
+// whole chunks of particles (parallel.hpp) and walks, in increasing spring order, every spring
+// with an end in its chunk, adding the force to the ends it owns only: a spring between two
+// chunks is computed by both (the same bits: no contraction, no reassociation) and each adds it
+// to its own end. A particle's sum then adds the same terms in the same order as the scattered
+// loop, so the forces are bit-identical for every thread count, and nothing is written but F.
+// The energy is summed in fixed blocks of springs, block by block in order, on every path.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -20,7 +22,7 @@ namespace ressort::forces {
 
 class SpringPass {
  public:
-  /// Springs per block of the energy sum; also the least springs per thread worth a split.
+  /// Springs per block of the energy sum.
   static constexpr int kBlock = 2048;
 
   /// Ready for `springs` over `particles` particles on up to `threads` threads (≥ 1). The
@@ -31,14 +33,27 @@ class SpringPass {
   void add(std::span<const Spring> springs, const Eigen::Matrix3Xd& x, const Eigen::Matrix3Xd& v,
            Eigen::Matrix3Xd& F, double* elastic) const;
 
-  /// Threads the pass uses: 1 unless there are at least kBlock springs per thread.
+  /// out += (∂F/∂x) dx + (∂F/∂v) dv over the springs (exact Jacobian, Taylor 2's ȧ), N/s, in
+  /// the same order as add(): the same bits on every thread count.
+  void add_jacobian_product(std::span<const Spring> springs, const Eigen::Matrix3Xd& x,
+                            const Eigen::Matrix3Xd& v, const Eigen::Matrix3Xd& dx,
+                            const Eigen::Matrix3Xd& dv, Eigen::Matrix3Xd& out) const;
+
+  /// Threads the pass uses: at most one per chunk of particles (parallel::kChunk).
   int threads() const { return threads_; }
 
  private:
+  // term(k, s, owns_i, f) for every spring with an end in each chunk, f added to the chunk's
+  // ends, chunks split over the threads.
+  template <class Term>
+  void add_owned(std::span<const Spring> springs, double* F, Term&& term) const;
+
   int threads_ = 1;
-  std::vector<int> first_;     // CSR: the incident springs of particle p are entries
-  std::vector<int> incident_;  // first_[p] .. first_[p+1]: 2 s (p is s.i) or 2 s + 1 (p is s.j)
-  mutable Eigen::Matrix3Xd force_;            // per spring, on particle i, N
+  // CSR by chunk: the springs with an end in chunk c are entries first_[c] .. first_[c+1] of
+  // incident_, in increasing spring order, each 4 s + 1 if the chunk holds s.i, + 2 if s.j.
+  std::vector<std::size_t> first_;
+  std::vector<std::uint32_t> incident_;
+  mutable std::vector<double> energy_;        // per spring, J: written by the chunk of s.i
   mutable std::vector<double> block_energy_;  // J
 };
 

@@ -12,18 +12,15 @@ Eigen::Matrix3d spring_stiffness_block(const SpringFrame& f, const Spring& s) {
   return s.stiffness * (uu + geometric * (Eigen::Matrix3d::Identity() - uu));
 }
 
-void add_spring_jacobian_product(std::span<const Spring> springs, const Eigen::Matrix3Xd& x,
-                                 const Eigen::Matrix3Xd& v, const Eigen::Matrix3Xd& dx,
-                                 const Eigen::Matrix3Xd& dv, Eigen::Matrix3Xd& out) {
-  for (const Spring& s : springs) {
-    const SpringFrame f = spring_frame(x.col(s.i), x.col(s.j), s.rest_length);
-    const Eigen::Vector3d w = v.col(s.j) - v.col(s.i);
-    // Translation invariance: ∂F_i/∂x_i = −∂F_i/∂x_j, so only differences enter.
-    Eigen::Vector3d di = spring_dfdx_times(f, s, w, dx.col(s.j) - dx.col(s.i), /*exact=*/true);
-    if (!f.degenerate) di += s.damping * f.u.dot(dv.col(s.j) - dv.col(s.i)) * f.u;
-    out.col(s.i) += di;
-    out.col(s.j) -= di;
-  }
+Eigen::Vector3d spring_jacobian_product(const Spring& s, const Eigen::Matrix3Xd& x,
+                                        const Eigen::Matrix3Xd& v, const Eigen::Matrix3Xd& dx,
+                                        const Eigen::Matrix3Xd& dv) {
+  const SpringFrame f = spring_frame(x.col(s.i), x.col(s.j), s.rest_length);
+  const Eigen::Vector3d w = v.col(s.j) - v.col(s.i);
+  // Translation invariance: ∂F_i/∂x_i = −∂F_i/∂x_j, so only differences enter.
+  Eigen::Vector3d di = spring_dfdx_times(f, s, w, dx.col(s.j) - dx.col(s.i), /*exact=*/true);
+  if (!f.degenerate) di += s.damping * f.u.dot(dv.col(s.j) - dv.col(s.i)) * f.u;
+  return di;
 }
 
 double springs_energy(std::span<const Spring> springs, const Eigen::Matrix3Xd& x) {

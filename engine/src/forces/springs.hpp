@@ -71,10 +71,11 @@ inline Eigen::Matrix3d spring_damping_block(const SpringFrame& f, const Spring& 
   return s.damping * f.u * f.u.transpose();
 }
 
-/// out += (∂F/∂x) dx + (∂F/∂v) dv for every spring, exact Jacobian (Taylor-2's ȧ).
-void add_spring_jacobian_product(std::span<const Spring> springs, const Eigen::Matrix3Xd& x,
-                                 const Eigen::Matrix3Xd& v, const Eigen::Matrix3Xd& dx,
-                                 const Eigen::Matrix3Xd& dv, Eigen::Matrix3Xd& out);
+/// One spring's (∂F_i/∂x) dx + (∂F_i/∂v) dv, exact Jacobian (Taylor-2's ȧ), N/s: added to
+/// particle i and subtracted from j (forces::SpringPass::add_jacobian_product).
+Eigen::Vector3d spring_jacobian_product(const Spring& s, const Eigen::Matrix3Xd& x,
+                                        const Eigen::Matrix3Xd& v, const Eigen::Matrix3Xd& dx,
+                                        const Eigen::Matrix3Xd& dv);
 
 /// Σ ½ k (ℓ − L0)², J.
 double springs_energy(std::span<const Spring> springs, const Eigen::Matrix3Xd& x);

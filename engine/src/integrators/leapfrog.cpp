@@ -17,12 +17,11 @@ namespace ressort {
 void leapfrog_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h,
                    const contacts::StageSupports& supports) {
   Eigen::Matrix3Xd& v_half = buf.history;
-  if (!buf.history_valid) {
+  const bool advance = buf.history_valid;  // v(t − h/2) to v(t + h/2) below
+  if (!advance) {
     dyn.acceleration(in.x, in.v, buf.next_a);
     v_half = in.v + (0.5 * h) * buf.next_a;
     buf.history_valid = true;
-  } else {
-    v_half += h * buf.next_a;
   }
   const Eigen::Index n = in.x.cols();
   out.x.resize(3, n);
@@ -30,6 +29,7 @@ void leapfrog_step(const Dynamics& dyn, Buffers& buf, const State& in, State& ou
   buf.vs.resize(3, n);
   // Column by column, split over the spring pass's threads (parallel.hpp: the same bits).
   parallel::for_columns(n, dyn.threads(), [&](Eigen::Index b, Eigen::Index k) {
+    if (advance) v_half.middleCols(b, k) += h * buf.next_a.middleCols(b, k);
     out.x.middleCols(b, k) = in.x.middleCols(b, k) + h * v_half.middleCols(b, k);
     buf.vs.middleCols(b, k) = v_half.middleCols(b, k) + (0.5 * h) * buf.next_a.middleCols(b, k);
   });

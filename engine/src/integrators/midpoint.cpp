@@ -1,4 +1,5 @@
 #include "integrators/integrators.hpp"
+#include "parallel.hpp"
 
 namespace ressort {
 
@@ -8,12 +9,20 @@ namespace ressort {
 void midpoint_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h,
                    const contacts::StageSupports& supports) {
   if (!buf.has_start(dyn)) dyn.acceleration(in.x, in.v, buf.a);
-  buf.xs = in.x + (0.5 * h) * in.v;
-  buf.vs = in.v + (0.5 * h) * buf.a;
+  const Eigen::Index n = in.x.cols();
+  // Column by column, so split over the spring pass's threads (parallel.hpp: the same bits).
+  parallel::for_columns(n, dyn.threads(), [&](Eigen::Index b, Eigen::Index k) {
+    buf.xs.middleCols(b, k) = in.x.middleCols(b, k) + (0.5 * h) * in.v.middleCols(b, k);
+    buf.vs.middleCols(b, k) = in.v.middleCols(b, k) + (0.5 * h) * buf.a.middleCols(b, k);
+  });
   supports.project(in, buf.xs, buf.vs, 0.5 * h);
   dyn.acceleration(buf.xs, buf.vs, buf.b);
-  out.x = in.x + h * buf.vs;
-  out.v = in.v + h * buf.b;
+  out.x.resize(3, n);
+  out.v.resize(3, n);
+  parallel::for_columns(n, dyn.threads(), [&](Eigen::Index b, Eigen::Index k) {
+    out.x.middleCols(b, k) = in.x.middleCols(b, k) + h * buf.vs.middleCols(b, k);
+    out.v.middleCols(b, k) = in.v.middleCols(b, k) + h * buf.b.middleCols(b, k);
+  });
 }
 
 }  // namespace ressort

@@ -1,4 +1,5 @@
 #include "integrators/integrators.hpp"
+#include "parallel.hpp"
 
 namespace ressort {
 
@@ -17,28 +18,49 @@ namespace ressort {
 void rk4_step(const Dynamics& dyn, Buffers& buf, const State& in, State& out, double h,
               const contacts::StageSupports& supports) {
   const double h2 = 0.5 * h;
+  const Eigen::Index n = in.x.cols();
+  out.x.resize(3, n);
+  out.v.resize(3, n);
+  // Each combination column by column, so split over the spring pass's threads (parallel.hpp:
+  // the same bits).
+  const auto columns = [&](auto&& f) { parallel::for_columns(n, dyn.threads(), f); };
   // Stage 1.
   if (!buf.has_start(dyn)) dyn.acceleration(in.x, in.v, buf.a);
   // Stage 2: out.x/out.v accumulate the weighted slopes as we go.
-  buf.vs = in.v + h2 * buf.a;
-  buf.xs = in.x + h2 * in.v;
+  columns([&](Eigen::Index b, Eigen::Index k) {
+    buf.vs.middleCols(b, k) = in.v.middleCols(b, k) + h2 * buf.a.middleCols(b, k);
+    buf.xs.middleCols(b, k) = in.x.middleCols(b, k) + h2 * in.v.middleCols(b, k);
+  });
   supports.project(in, buf.xs, buf.vs, h2);
-  out.x = in.v + 2.0 * buf.vs;
+  columns([&](Eigen::Index b, Eigen::Index k) {
+    out.x.middleCols(b, k) = in.v.middleCols(b, k) + 2.0 * buf.vs.middleCols(b, k);
+  });
   dyn.acceleration(buf.xs, buf.vs, buf.b);
   // Stage 3.
-  buf.xs = in.x + h2 * buf.vs;
-  buf.vs = in.v + h2 * buf.b;
+  columns([&](Eigen::Index b, Eigen::Index k) {
+    buf.xs.middleCols(b, k) = in.x.middleCols(b, k) + h2 * buf.vs.middleCols(b, k);
+    buf.vs.middleCols(b, k) = in.v.middleCols(b, k) + h2 * buf.b.middleCols(b, k);
+  });
   supports.project(in, buf.xs, buf.vs, h2);
-  out.x += 2.0 * buf.vs;
+  columns([&](Eigen::Index b, Eigen::Index k) {
+    out.x.middleCols(b, k) += 2.0 * buf.vs.middleCols(b, k);
+  });
   dyn.acceleration(buf.xs, buf.vs, buf.c);
   // Stage 4.
-  buf.xs = in.x + h * buf.vs;
-  buf.vs = in.v + h * buf.c;
+  columns([&](Eigen::Index b, Eigen::Index k) {
+    buf.xs.middleCols(b, k) = in.x.middleCols(b, k) + h * buf.vs.middleCols(b, k);
+    buf.vs.middleCols(b, k) = in.v.middleCols(b, k) + h * buf.c.middleCols(b, k);
+  });
   supports.project(in, buf.xs, buf.vs, h);
-  out.x += buf.vs;
+  columns(
+      [&](Eigen::Index b, Eigen::Index k) { out.x.middleCols(b, k) += buf.vs.middleCols(b, k); });
   dyn.acceleration(buf.xs, buf.vs, buf.d);
-  out.x = in.x + (h / 6.0) * out.x;
-  out.v = in.v + (h / 6.0) * (buf.a + 2.0 * buf.b + 2.0 * buf.c + buf.d);
+  columns([&](Eigen::Index b, Eigen::Index k) {
+    out.x.middleCols(b, k) = in.x.middleCols(b, k) + (h / 6.0) * out.x.middleCols(b, k);
+    out.v.middleCols(b, k) =
+        in.v.middleCols(b, k) + (h / 6.0) * (buf.a.middleCols(b, k) + 2.0 * buf.b.middleCols(b, k) +
+                                             2.0 * buf.c.middleCols(b, k) + buf.d.middleCols(b, k));
+  });
 }
 
 }  // namespace ressort
