@@ -7,13 +7,17 @@ target_link_libraries(engine_step_bench PRIVATE ressort::engine benchmark::bench
 add_test(NAME benchmark.engine_step.smoke
          COMMAND engine_step_bench --benchmark_min_time=0.001 --benchmark_filter=rk4|implicit)
 
-# The step against this machine's limit: semi-implicit Euler with and without the guard, a
-# hand-written loop, implicit Euler, threads (engine/README.md §16).
+# The step against this machine's limit: every integrator on cloths of 32² to 512² and a lattice
+# jelly, with and without the guard, a hand-written loop, implicit solvers, threads
+# (engine/README.md §16).
 add_executable(step_cost_bench step_cost_bench.cpp)
 target_include_directories(step_cost_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
 target_link_libraries(step_cost_bench PRIVATE ressort::engine benchmark::benchmark ressort_warnings)
+# The smallest cloth and jelly of every benchmark (names are BM_x/n:32/...: a filter that
+# matches none runs nothing and still exits 0).
 add_test(NAME benchmark.step_cost.smoke
-         COMMAND step_cost_bench --benchmark_min_time=0.001 --benchmark_filter=/32/)
+         COMMAND step_cost_bench --benchmark_min_time=0.001
+                 "--benchmark_filter=^BM_(Explicit|SemiImplicit|HandLoop|Implicit|FastMassSpring)/n:32/|^BM_Jelly/n:16/")
 
 # Self-collision of a folded cloth, 32², 64², 128², with and without (engine/README.md §15).
 add_executable(collision_bench collision_bench.cpp)
@@ -31,4 +35,12 @@ if(RESSORT_BUILD_COMPARE)
                         ressort_warnings)
   add_test(NAME benchmark.bullet_plugin.smoke
            COMMAND bullet_plugin_bench --benchmark_min_time=0.001 --benchmark_filter=/32)
+  # step_cost_bench's networks in Bullet's classic and implicit deformable worlds (README.md,
+  # "Results").
+  add_executable(bullet_step_bench bullet_step_bench.cpp)
+  target_include_directories(bullet_step_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
+  target_link_libraries(bullet_step_bench PRIVATE ressort::compare benchmark::benchmark
+                        ressort_warnings)
+  add_test(NAME benchmark.bullet_step.smoke
+           COMMAND bullet_step_bench --benchmark_min_time=0.001 --benchmark_filter=n:32/)
 endif()

@@ -3,8 +3,9 @@
 // shear springs, k = 1000 N/m, c = 0.05 N·s/m, gravity) stepped by semi-implicit Euler with the
 // guard on and off, beside a minimal hand-written loop of the same physics on flat arrays (springs
 // then the Euler update; no guard, no pins test, no contacts) — the floor a general engine can
-// approach. Every explicit scheme on one and two threads. Implicit Euler at h = 1/240 s with its
-// CG iterations, fast mass-spring at the same h.
+// approach. Every explicit scheme on one and two threads on cloths of 32² to 512², implicit Euler
+// at h = 1/240 s with its CG iterations, fast mass-spring at the same h, and every integrator on a
+// lattice jelly of 16³ and 32³ particles. The same networks in Bullet: bullet_step_bench.
 // Run: build/bin/step_cost_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only
 //      (add --benchmark_filter=threads for the thread counts)
 #include <benchmark/benchmark.h>
@@ -14,34 +15,28 @@
 #include <string>
 #include <vector>
 
-#include "networks.hpp"
+#include "bench_networks.hpp"
 
 namespace {
 
 using namespace ressort;
 
-World hanging_cloth(int n, Integrator integrator, double dt, bool guard, int threads = 1,
-                    LinearSolver method = LinearSolver::cg_jacobi, bool bending = false) {
-  Model model;
-  State state;
-  state.x = test::add_cloth_grid(model, n, 1.0, 0.0, 1.0, 1000.0, 0.05, bending);
-  // Bending springs (two spacings long) ten times softer, as compare/scenes/hanging_cloth.json.
-  for (Spring& s : model.springs)
-    if (s.rest_length > 1.9 / (n - 1)) s.stiffness = 100.0;
-  // Hung in the xy plane: rows go down from y = 0.
-  for (int i = 0; i < n * n; ++i) std::swap(state.x(1, i), state.x(2, i));
-  state.x.row(1) = -state.x.row(1).array() - 0.5;
-  state.v = Eigen::Matrix3Xd::Zero(3, n * n);
-  model.pinned.assign(static_cast<std::size_t>(n * n), false);
-  model.pinned[0] = model.pinned[static_cast<std::size_t>(n - 1)] = true;
-  model.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
+WorldSettings settings_for(Integrator integrator, double dt, bool guard, int threads = 1,
+                           LinearSolver method = LinearSolver::cg_jacobi) {
   WorldSettings settings;
   settings.integrator = integrator;
   settings.dt = dt;
   settings.guard.enabled = guard;
   settings.threads = threads;
   settings.solver.method = method;
-  return World(std::move(model), std::move(state), settings);
+  return settings;
+}
+
+World hanging_cloth(int n, Integrator integrator, double dt, bool guard, int threads = 1,
+                    LinearSolver method = LinearSolver::cg_jacobi, bool bending = false) {
+  bench::Network net = bench::hanging_cloth(n, bending);
+  return World(std::move(net.model), std::move(net.state),
+               settings_for(integrator, dt, guard, threads, method));
 }
 
 void per_spring(benchmark::State& st, double springs) {
@@ -64,10 +59,7 @@ void BM_SemiImplicit(benchmark::State& st) {
 // family gain energy at every step (engine/README.md §4): when the guard refuses a step the
 // world starts again from the initial state (counted in `restarts`), so the loop goes on
 // timing steps, not refusals.
-void BM_Explicit(benchmark::State& st) {
-  const auto integrator = static_cast<Integrator>(st.range(1));
-  World world = hanging_cloth(static_cast<int>(st.range(0)), integrator, 2e-5, true,
-                              static_cast<int>(st.range(2)));
+void time_steps(benchmark::State& st, World world) {
   const State initial = world.state();
   double restarts = 0.0;
   for (auto _ : st) {
@@ -78,7 +70,25 @@ void BM_Explicit(benchmark::State& st) {
   }
   per_spring(st, static_cast<double>(world.model().springs.size()));
   st.counters["restarts"] = restarts;
-  st.SetLabel(std::string(integrator_name(integrator)));
+  st.SetLabel(std::string(integrator_name(world.settings().integrator)));
+}
+
+void BM_Explicit(benchmark::State& st) {
+  time_steps(st, hanging_cloth(static_cast<int>(st.range(0)), static_cast<Integrator>(st.range(1)),
+                               2e-5, true, static_cast<int>(st.range(2))));
+}
+
+// The lattice jelly of bench_networks.hpp (n³ particles, 13 springs per particle inside) in free
+// fall, every integrator: the explicit ones at h = 1e-5 s (below every scheme's damped limit,
+// 2/ω_max ≈ 1e-4 s at n = 32), implicit Euler and fast mass-spring at h = 1 ms.
+void BM_Jelly(benchmark::State& st) {
+  const auto integrator = static_cast<Integrator>(st.range(1));
+  const bool implicit =
+      integrator == Integrator::implicit_euler || integrator == Integrator::fast_mass_spring;
+  bench::Network net = bench::lattice_jelly(static_cast<int>(st.range(0)));
+  time_steps(st, World(std::move(net.model), std::move(net.state),
+                       settings_for(integrator, implicit ? 1e-3 : 1e-5, true,
+                                    static_cast<int>(st.range(2)))));
 }
 
 // The same physics, hand-written: flat arrays of endpoints and constants, one reciprocal square
@@ -182,18 +192,25 @@ BENCHMARK(BM_SemiImplicit)
     ->ArgsProduct({{64, 256}, {1}, {1, 2}})
     ->UseRealTime()  // with two threads the main thread's CPU time is not the step's
     ->Unit(benchmark::kMicrosecond);
+// The integrators as benchmark arguments (their enum values; each run is labelled with the
+// name), every one or the explicit ones only.
+std::vector<std::int64_t> integrators(bool with_implicit) {
+  std::vector<std::int64_t> out;
+  for (const Integrator i : all_integrators()) {
+    const bool implicit = i == Integrator::implicit_euler || i == Integrator::fast_mass_spring;
+    if (with_implicit || !implicit) out.push_back(static_cast<std::int64_t>(i));
+  }
+  return out;
+}
+
 BENCHMARK(BM_Explicit)
     ->ArgNames({"n", "integrator", "threads"})
-    ->ArgsProduct({{32, 64, 256},
-                   {static_cast<std::int64_t>(Integrator::explicit_euler),
-                    static_cast<std::int64_t>(Integrator::semi_implicit_euler),
-                    static_cast<std::int64_t>(Integrator::stormer_verlet),
-                    static_cast<std::int64_t>(Integrator::leapfrog),
-                    static_cast<std::int64_t>(Integrator::taylor2),
-                    static_cast<std::int64_t>(Integrator::midpoint),
-                    static_cast<std::int64_t>(Integrator::heun),
-                    static_cast<std::int64_t>(Integrator::rk4)},
-                   {1, 2}})
+    ->ArgsProduct({{32, 64, 128, 256, 512}, integrators(false), {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Jelly)
+    ->ArgNames({"n", "integrator", "threads"})
+    ->ArgsProduct({{16, 32}, integrators(true), {1, 2}})
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 
@@ -203,10 +220,17 @@ BENCHMARK(BM_HandLoop)
     ->Arg(64)
     ->Arg(128)
     ->Arg(256)
+    ->Arg(512)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Implicit)
     ->ArgNames({"n", "threads", "solver"})
     ->ArgsProduct({{32, 64, 128}, {1}, {0, 1, 2}})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Implicit)  // the default solver only at 256² (3 s a step)
+    ->ArgNames({"n", "threads", "solver"})
+    ->Args({256, 1, 0})
+    ->Args({256, 2, 0})
+    ->Iterations(2)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastMassSpring)
     ->ArgNames({"n", "iterations"})
