@@ -364,9 +364,10 @@ TEST_F(OutputSafety, SweepKilledAtRandomMomentsLeavesOneCompleteSet) {
 /// frame with complete files that say so, exit 128 + sig.
 void expect_run_stops_on(int sig, const std::string& name, const fs::path& work,
                          const fs::path& log) {
-  // 2e6 steps of the oscillator at 1000 frames/s: about 20 s if the signal were ignored.
-  Child run({"run", oscillator, "--dt", "1e-5", "--duration", "20", "--frame-rate", "1000", "--out",
-             "result"},
+  // 2e8 steps of the oscillator at 1000 frames/s: minutes if the signal were ignored (2e6 steps
+  // took 0.2 s on a fast machine and ended before the signal was sent).
+  Child run({"run", oscillator, "--dt", "1e-5", "--duration", "2000", "--frame-rate", "1000",
+             "--out", "result"},
             work, log);
   const auto deadline = Clock::now() + std::chrono::seconds(20);
   bool staging = false;  // the staging directory exists once the handlers are installed
