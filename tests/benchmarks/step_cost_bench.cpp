@@ -54,7 +54,13 @@ void BM_SemiImplicit(benchmark::State& st) {
   per_spring(st, static_cast<double>(world.model().springs.size()));
 }
 
-// Every explicit scheme on the same cloth, h = 2e-5 s, guard on, one and two threads
+// The explicit schemes' step on the n×n cloth: 2e-5 s up to 256², where the damped limit of
+// semi-implicit Euler is 5e-5 s; it falls as the particle masses, 1/n² (c/m grows,
+// engine/README.md §6.1), so 5e-6 s at 512² (2e-5 s is unstable there for every scheme, and each
+// refusal's diagnosis would be timed instead of steps). The cost of a step does not depend on h.
+double explicit_step(int n) { return n <= 256 ? 2e-5 : 5e-6; }
+
+// Every explicit scheme on the same cloth at explicit_step(n), guard on, one and two threads
 // (integrator index: the order of `ressort --list-integrators`). Explicit Euler and the RK2
 // family gain energy at every step (engine/README.md §4): when the guard refuses a step the
 // world starts again from the initial state (counted in `restarts`), so the loop goes on
@@ -62,6 +68,9 @@ void BM_SemiImplicit(benchmark::State& st) {
 void time_steps(benchmark::State& st, World world) {
   const State initial = world.state();
   double restarts = 0.0;
+  // One step before timing: implicit Euler's matrix pattern and fast mass-spring's factorization
+  // are made in the first step (11.9 s for the 32³ jelly's), not in every one.
+  if (!world.step().ok()) world = World(world.model(), initial, world.settings());
   for (auto _ : st) {
     if (!world.step().ok()) {
       world = World(world.model(), initial, world.settings());
@@ -74,8 +83,9 @@ void time_steps(benchmark::State& st, World world) {
 }
 
 void BM_Explicit(benchmark::State& st) {
-  time_steps(st, hanging_cloth(static_cast<int>(st.range(0)), static_cast<Integrator>(st.range(1)),
-                               2e-5, true, static_cast<int>(st.range(2))));
+  const int n = static_cast<int>(st.range(0));
+  time_steps(st, hanging_cloth(n, static_cast<Integrator>(st.range(1)), explicit_step(n), true,
+                               static_cast<int>(st.range(2))));
 }
 
 // The lattice jelly of bench_networks.hpp (n³ particles, 13 springs per particle inside) in free
