@@ -1040,13 +1040,17 @@ int World::contact_count(BodyId id) const { return impl_->body(id).contacts; }
 Residual World::residual(BodyId id) const {
   const Body& b = impl_->body(id);
   const Model& model = *b.model;
-  const Eigen::Matrix3Xd& reaction = contact_forces(id);
+  // Without contact the reaction is zero: not asked for, so a body that touches nothing never
+  // holds its array (a 256² cloth's 1.6 MB).
+  const bool touching = b.has_previous && (b.contacts > 0 || b.collided_any);
+  const Eigen::Matrix3Xd* reaction = touching ? &contact_forces(id) : nullptr;
   b.dynamics->forces(b.state.x, b.state.v, b.scratch);
   const double g = model.gravity && model.gravity->norm() > 0.0 ? model.gravity->norm() : 9.81;
   Residual r;
   for (int i = 0; i < model.size(); ++i) {
     if (model.is_pinned(i)) continue;
-    const double net = (b.scratch.col(i) + reaction.col(i)).norm();
+    const double net =
+        reaction ? (b.scratch.col(i) + reaction->col(i)).norm() : b.scratch.col(i).norm();
     r.force = std::max(r.force, net / (model.mass[i] * g));
     r.speed = std::max(r.speed, b.state.v.col(i).norm() / g);
   }
