@@ -1016,11 +1016,19 @@ Energy World::energy(BodyId id) const {
 // that a collision with a body (or the body itself) moved: there R_i is the contact impulse over
 // the step. At rest it is exactly −F_i (course: P + R = 0), whatever the integrator, explicit or
 // implicit.
+namespace {
+// True if the body's last step had a contact with a collider or a collision (its contact
+// reaction can be non-zero).
+bool touches_something(const Body& b) {
+  return b.has_previous && (b.contacts > 0 || b.collided_any);
+}
+}  // namespace
+
 const Eigen::Matrix3Xd& World::contact_forces(BodyId id) const {
   const Body& b = impl_->body(id);
   if (b.reaction_valid) return b.reaction;
   b.reaction.setZero(3, b.model->size());  // sized on first use: most runs never ask
-  if (b.has_previous && (b.contacts > 0 || b.collided_any)) {
+  if (touches_something(b)) {
     const State& before = b.next;
     b.dynamics->forces(before.x, before.v, b.scratch);
     const double h = b.state.t - before.t;
@@ -1042,8 +1050,7 @@ Residual World::residual(BodyId id) const {
   const Model& model = *b.model;
   // Without contact the reaction is zero: not asked for, so a body that touches nothing never
   // holds its array (a 256² cloth's 1.6 MB).
-  const bool touching = b.has_previous && (b.contacts > 0 || b.collided_any);
-  const Eigen::Matrix3Xd* reaction = touching ? &contact_forces(id) : nullptr;
+  const Eigen::Matrix3Xd* reaction = touches_something(b) ? &contact_forces(id) : nullptr;
   b.dynamics->forces(b.state.x, b.state.v, b.scratch);
   const double g = model.gravity && model.gravity->norm() > 0.0 ? model.gravity->norm() : 9.81;
   Residual r;

@@ -1,6 +1,8 @@
 #pragma once
-// The networks the step benchmarks time (engine/README.md §16), shared by step_cost_bench
-// (Ressort) and bullet_step_bench (the same networks in Bullet).
+// The networks the step benchmarks time (engine/README.md §16) and the counter they report,
+// shared by step_cost_bench (Ressort) and bullet_step_bench (the same networks in Bullet).
+#include <benchmark/benchmark.h>
+
 #include <Eigen/Core>
 #include <utility>
 
@@ -64,6 +66,14 @@ inline Network lattice_jelly(int n) {
         }
   net.model.gravity = Eigen::Vector3d(0.0, -9.81, 0.0);
   return net;
+}
+
+/// The per-spring time of a step (real or CPU time, as the benchmark reports) and the spring
+/// count, as counters.
+inline void per_spring(benchmark::State& st, double springs) {
+  st.counters["per_spring"] = benchmark::Counter(
+      springs, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  st.counters["springs"] = springs;
 }
 
 }  // namespace ressort::bench

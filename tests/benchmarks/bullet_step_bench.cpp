@@ -22,10 +22,7 @@ void time_bullet(benchmark::State& st, const bench::Network& net, compare::Bulle
   compare::BulletNetwork bullet(net.model, net.state, kStep, mode);
   bullet.step_unobserved();  // Bullet's first step sets up its solver
   for (auto _ : st) bullet.step_unobserved();
-  const auto springs = static_cast<double>(net.model.springs.size());
-  st.counters["per_spring"] = benchmark::Counter(
-      springs, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  st.counters["springs"] = springs;
+  bench::per_spring(st, static_cast<double>(net.model.springs.size()));
   bullet.sync();
   if (!bullet.state().x.allFinite()) st.SkipWithError("Bullet's state is not finite");
   st.SetLabel(std::string(compare::bullet_mode_name(mode)));

@@ -39,19 +39,13 @@ World hanging_cloth(int n, Integrator integrator, double dt, bool guard, int thr
                settings_for(integrator, dt, guard, threads, method));
 }
 
-void per_spring(benchmark::State& st, double springs) {
-  st.counters["per_spring"] = benchmark::Counter(
-      springs, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  st.counters["springs"] = springs;
-}
-
 // Semi-implicit Euler at h = 2e-5 s (stable at every size: the damped limit is 5e-5 s at 256²).
 void BM_SemiImplicit(benchmark::State& st) {
   World world = hanging_cloth(static_cast<int>(st.range(0)), Integrator::semi_implicit_euler, 2e-5,
                               st.range(1) != 0, static_cast<int>(st.range(2)));
   for (auto _ : st)
     if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
-  per_spring(st, static_cast<double>(world.model().springs.size()));
+  bench::per_spring(st, static_cast<double>(world.model().springs.size()));
 }
 
 // The explicit schemes' step on the n×n cloth: 2e-5 s up to 256², where the damped limit of
@@ -77,7 +71,7 @@ void time_steps(benchmark::State& st, World world) {
       ++restarts;
     }
   }
-  per_spring(st, static_cast<double>(world.model().springs.size()));
+  bench::per_spring(st, static_cast<double>(world.model().springs.size()));
   st.counters["restarts"] = restarts;
   st.SetLabel(std::string(integrator_name(world.settings().integrator)));
 }
@@ -93,12 +87,10 @@ void BM_Explicit(benchmark::State& st) {
 // 2/ω_max ≈ 1e-4 s at n = 32), implicit Euler and fast mass-spring at h = 1 ms.
 void BM_Jelly(benchmark::State& st) {
   const auto integrator = static_cast<Integrator>(st.range(1));
-  const bool implicit =
-      integrator == Integrator::implicit_euler || integrator == Integrator::fast_mass_spring;
   bench::Network net = bench::lattice_jelly(static_cast<int>(st.range(0)));
   time_steps(st, World(std::move(net.model), std::move(net.state),
-                       settings_for(integrator, implicit ? 1e-3 : 1e-5, true,
-                                    static_cast<int>(st.range(2)))));
+                       settings_for(integrator, integrator_is_implicit(integrator) ? 1e-3 : 1e-5,
+                                    true, static_cast<int>(st.range(2)))));
 }
 
 // The same physics, hand-written: flat arrays of endpoints and constants, one reciprocal square
@@ -152,7 +144,7 @@ void BM_HandLoop(benchmark::State& st) {
       }
     benchmark::DoNotOptimize(px.data());
   }
-  per_spring(st, static_cast<double>(S));
+  bench::per_spring(st, static_cast<double>(S));
 }
 
 // Implicit Euler at h = 1/240 s; solver 0: CG + Jacobi, 1: CG + incomplete Cholesky, 2: direct
@@ -206,10 +198,8 @@ BENCHMARK(BM_SemiImplicit)
 // name), every one or the explicit ones only.
 std::vector<std::int64_t> integrators(bool with_implicit) {
   std::vector<std::int64_t> out;
-  for (const Integrator i : all_integrators()) {
-    const bool implicit = i == Integrator::implicit_euler || i == Integrator::fast_mass_spring;
-    if (with_implicit || !implicit) out.push_back(static_cast<std::int64_t>(i));
-  }
+  for (const Integrator i : all_integrators())
+    if (with_implicit || !integrator_is_implicit(i)) out.push_back(static_cast<std::int64_t>(i));
   return out;
 }
 

@@ -56,11 +56,12 @@ if(RESSORT_TUNED_CHECK)
   # On a CPU with AVX-512, GCC 12 flags its own intrinsics (the self-initialized __Y of
   # _mm256_undefined_pd in avxintrin.h) inlined into Eigen's AVX-512 reductions as "may be used
   # uninitialized": a false positive inside the compiler's header, not in this code.
-  target_compile_options(ressort_engine_tuned PRIVATE -march=native -Wno-maybe-uninitialized)
+  set(_tuned -march=native -Wno-maybe-uninitialized)
+  target_compile_options(ressort_engine_tuned PRIVATE ${_tuned})
   target_include_directories(ressort_engine_tuned PUBLIC ${PROJECT_SOURCE_DIR}/engine/include)
   target_link_libraries(ressort_engine_tuned INTERFACE Eigen3::Eigen OpenMP::OpenMP_CXX)
   add_executable(golden_hashes_tuned_tests golden_hashes_test.cpp)
-  target_compile_options(golden_hashes_tuned_tests PRIVATE -march=native -Wno-maybe-uninitialized)
+  target_compile_options(golden_hashes_tuned_tests PRIVATE ${_tuned})
   target_include_directories(golden_hashes_tuned_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(golden_hashes_tuned_tests PRIVATE ressort_engine_tuned GTest::gtest_main
                         ressort_warnings)
