@@ -1,6 +1,7 @@
 #include "ressort/meshes/cloth.hpp"
 
 #include <algorithm>
+#include <span>
 #include <unordered_map>
 
 #include "meshes/edge_key.hpp"
@@ -65,28 +66,44 @@ void add_shear(const Surface& s, const std::vector<char>& quad_half, detail::Spr
   }
 }
 
-/// Bending: around each vertex v, neighbours u and w (through structural edges) that are each
-/// other's most opposite neighbour, with the angle u–v–w at least 150°. On a regular grid these
-/// are exactly the springs that skip one vertex along grid lines (Provot 1995, "flexion").
-void add_bending(const Surface& s, const detail::SpringList& structural_only,
-                 detail::SpringList& springs) {
+/// Bending: around each vertex v, neighbours u and w (through the structural edges, the first
+/// `structural` springs of the list) that are each other's most opposite neighbour, with the
+/// angle u–v–w at least 150°. On a regular grid these are exactly the springs that skip one
+/// vertex along grid lines (Provot 1995, "flexion").
+void add_bending(const Surface& s, std::size_t structural, detail::SpringList& springs) {
   const auto n = static_cast<std::size_t>(s.positions.cols());
-  std::vector<std::vector<int>> neighbours(n);
-  for (std::size_t e = 0; e < structural_only.ends.size(); ++e) {
-    const auto [a, b] = structural_only.ends[e];
-    neighbours[static_cast<std::size_t>(a)].push_back(b);
-    neighbours[static_cast<std::size_t>(b)].push_back(a);
+  // The rings, one flat array: ring of v = neighbours[start[v], start[v + 1]) (a vector per
+  // vertex was two small blocks a particle).
+  std::vector<std::size_t> start(n + 1, 0);
+  for (std::size_t e = 0; e < structural; ++e) {
+    ++start[static_cast<std::size_t>(springs.ends[e].first) + 1];
+    ++start[static_cast<std::size_t>(springs.ends[e].second) + 1];
   }
+  for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<int> neighbours(start[n]);
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t e = 0; e < structural; ++e) {
+      const auto [a, b] = springs.ends[e];
+      neighbours[fill[static_cast<std::size_t>(a)]++] = b;
+      neighbours[fill[static_cast<std::size_t>(b)]++] = a;
+    }
+  }
+  std::vector<Eigen::Vector3d> dir;
+  std::vector<std::size_t> opposite;
+  std::vector<double> cosine;
   for (std::size_t v = 0; v < n; ++v) {
-    std::vector<int>& ring = neighbours[v];
-    std::sort(ring.begin(), ring.end());
+    const auto first = neighbours.begin() + static_cast<std::ptrdiff_t>(start[v]);
+    const auto last = neighbours.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
+    std::sort(first, last);
+    const std::span<const int> ring(neighbours.data() + start[v], start[v + 1] - start[v]);
     const Eigen::Vector3d pv = s.positions.col(static_cast<Eigen::Index>(v));
-    std::vector<Eigen::Vector3d> dir;
+    dir.clear();
     for (const int u : ring) dir.push_back((s.positions.col(u) - pv).normalized());
     // opposite[a]: the ring index of the neighbour most opposite to ring[a] (lowest cosine;
     // ties go to the lower index, so the choice is deterministic).
-    std::vector<std::size_t> opposite(ring.size());
-    std::vector<double> cosine(ring.size());
+    opposite.assign(ring.size(), 0);
+    cosine.assign(ring.size(), 0.0);
     for (std::size_t a = 0; a < ring.size(); ++a) {
       double best = 2.0;
       for (std::size_t b = 0; b < ring.size(); ++b) {
@@ -109,11 +126,9 @@ void add_bending(const Surface& s, const detail::SpringList& structural_only,
 
 }  // namespace
 
-Network build_cloth(const Surface& surface, const NetworkOptions& options, std::string_view name) {
+Network build_cloth(Surface surface, const NetworkOptions& options, std::string_view name) {
   detail::validate_options(options, name);
   Network network;
-  network.rest = surface.positions;
-  network.triangles = surface.triangles;
   network.report = surface.report;
   network.topology =
       analyze_topology(surface.triangles, static_cast<int>(surface.positions.cols()));
@@ -124,11 +139,17 @@ Network build_cloth(const Surface& surface, const NetworkOptions& options, std::
     quad_half[static_cast<std::size_t>(halves[0])] = 1;
     quad_half[static_cast<std::size_t>(halves[1])] = 1;
   }
+  // Structural and shear candidates: at most 6 a quad and 3 + 3/2 a lone triangle.
+  const std::size_t lone = surface.triangles.size() - 2 * surface.quads.size();
   detail::SpringList springs;
+  springs.ends.reserve(6 * surface.quads.size() + 5 * lone);
+  springs.kinds.reserve(springs.ends.capacity());
   add_structural(surface, quad_half, springs);
-  const detail::SpringList structural_only = springs;
+  springs.unique();  // the bending rings are the structural edges, each once
+  const std::size_t structural = springs.ends.size();
   add_shear(surface, quad_half, springs);
-  add_bending(surface, structural_only, springs);
+  // Bending springs come last, so a cloth without them has the same springs with or without.
+  if (options.bending) add_bending(surface, structural, springs);
 
   // Lumped by area: a quarter of each quad's area to each of its corners, a third of each other
   // triangle's to each of its corners.
@@ -151,12 +172,17 @@ Network build_cloth(const Surface& surface, const NetworkOptions& options, std::
     for (const int v : surface.triangles[t]) lumped[v] += third;
   }
 
-  // The surface vertices are the particles.
+  // The surface vertices are the particles: the network takes the surface's arrays over.
+  network.rest = std::move(surface.positions);
+  network.triangles = std::move(surface.triangles);
+  surface.quads = {};
+  surface.quad_triangles = {};
+  quad_half = {};
   network.embedding.resize(n, n);
   network.embedding.setIdentity();
 
   std::map<std::string, std::vector<int>> groups;
-  for (const Group& g : surface.groups) groups[g.name] = g.vertices;
+  for (Group& g : surface.groups) groups[g.name] = std::move(g.vertices);
   detail::finish_network(network, springs, lumped, network.area, network.area * options.thickness,
                          options, groups, name);
   return network;

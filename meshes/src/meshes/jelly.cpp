@@ -223,6 +223,7 @@ Network build_lattice_jelly(const Surface& surface, const NetworkOptions& option
       }
     });
   }
+  springs.unique();  // the structural edges that has() looks up below
   for (int k = 0; k <= lattice.cells[2]; ++k) {
     for (int j = 0; j <= lattice.cells[1]; ++j) {
       for (int i = 0; i <= lattice.cells[0]; ++i) {

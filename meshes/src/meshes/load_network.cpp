@@ -1,5 +1,7 @@
 #include "ressort/meshes/load_network.hpp"
 
+#include <utility>
+
 #include "meshes/mesh_file.hpp"
 #include "ressort/meshes/cloth.hpp"
 #include "ressort/meshes/import.hpp"
@@ -17,9 +19,9 @@ Network load_network(const std::filesystem::path& file, const NetworkOptions& op
     }
     return build_tet_jelly(read_tet_mesh(file), options, name);
   }
-  const Surface surface = import_surface(file, options.import);
-  return options.body == BodyKind::cloth ? build_cloth(surface, options, name)
-                                         : build_lattice_jelly(surface, options, name);
+  Surface surface = import_surface(file, options.import);
+  if (options.body == BodyKind::cloth) return build_cloth(std::move(surface), options, name);
+  return build_lattice_jelly(surface, options, name);
 }
 
 }  // namespace ressort::meshes

@@ -1,6 +1,8 @@
 #include "meshes/network_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "meshes/edge_key.hpp"
 #include "meshes/input_limits.hpp"
@@ -9,14 +11,46 @@
 
 namespace ressort::meshes::detail {
 
-bool SpringList::add(int i, int j, SpringKind kind) {
-  if (i == j || !pairs.insert(edge_key(i, j)).second) return false;
+void SpringList::add(int i, int j, SpringKind kind) {
+  if (i == j) return;
   ends.emplace_back(std::min(i, j), std::max(i, j));
   kinds.push_back(kind);
-  return true;
 }
 
-bool SpringList::has(int i, int j) const { return pairs.count(edge_key(i, j)) > 0; }
+void SpringList::unique() {
+  // The candidates by pair, then by position in the list: the first of each run is the one kept.
+  const std::size_t m = ends.size();
+  std::vector<std::uint32_t> order(m);
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return ends[a] != ends[b] ? ends[a] < ends[b] : a < b;
+  });
+  std::vector<char> keep(m, 0);
+  for (std::size_t r = 0; r < m; ++r)
+    if (r == 0 || ends[order[r]] != ends[order[r - 1]]) keep[order[r]] = 1;
+  order = {};
+  std::size_t kept = 0;
+  for (std::size_t s = 0; s < m; ++s) {
+    if (!keep[s]) continue;
+    ends[kept] = ends[s];
+    kinds[kept] = kinds[s];
+    ++kept;
+  }
+  ends.resize(kept);
+  kinds.resize(kept);
+  unique_count_ = kept;
+  sorted_ = {};
+}
+
+bool SpringList::has(int i, int j) const {
+  if (sorted_.size() != unique_count_) {
+    sorted_.reserve(unique_count_);
+    for (std::size_t s = 0; s < unique_count_; ++s)
+      sorted_.push_back(edge_key(ends[s].first, ends[s].second));
+    std::sort(sorted_.begin(), sorted_.end());
+  }
+  return std::binary_search(sorted_.begin(), sorted_.end(), edge_key(i, j));
+}
 
 namespace {
 
@@ -71,7 +105,7 @@ void validate_options(const NetworkOptions& options, std::string_view name) {
   }
 }
 
-void finish_network(Network& network, const SpringList& springs, const Eigen::VectorXd& lumped,
+void finish_network(Network& network, SpringList& springs, const Eigen::VectorXd& lumped,
                     double measure, double modulus_volume, const NetworkOptions& options,
                     const std::map<std::string, std::vector<int>>& groups, std::string_view name) {
   Model& model = network.model;
@@ -83,9 +117,16 @@ void finish_network(Network& network, const SpringList& springs, const Eigen::Ve
                                               : 1.0;
   model.mass = lumped * (total / lumped.sum());
 
-  // Springs of the enabled kinds; the mesh is the rest shape.
+  // Springs of the enabled kinds; the mesh is the rest shape. Reserved: grown by doubling, the
+  // springs (32 bytes each) took up to 1.5 times their size while the last copy was made.
+  springs.unique();
   int counts[3] = {0, 0, 0};
   for (const SpringKind kind : springs.kinds) ++counts[static_cast<int>(kind)];
+  std::size_t enabled = 0;
+  for (const SpringKind kind : {SpringKind::structural, SpringKind::shear, SpringKind::bending})
+    if (kind_options(options, kind) != nullptr) enabled += counts[static_cast<int>(kind)];
+  model.springs.reserve(model.springs.size() + enabled);
+  network.kinds.reserve(network.kinds.size() + enabled);
   for (std::size_t s = 0; s < springs.ends.size(); ++s) {
     const SpringKindOptions* o = kind_options(options, springs.kinds[s]);
     if (o == nullptr) continue;

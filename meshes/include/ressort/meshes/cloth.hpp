@@ -15,7 +15,8 @@ namespace ressort::meshes {
 /// the angle u–v–w is at least 150°. A pair of particles gets at most one spring (the first
 /// kind in that order). Masses lumped by area: each quad gives a quarter of its mass to each
 /// corner, each other triangle a third. `name` names the file in messages. Throws MeshError for an
-/// unknown pin group, a pin index out of range, or invalid options.
-Network build_cloth(const Surface& surface, const NetworkOptions& options, std::string_view name);
+/// unknown pin group, a pin index out of range, or invalid options. The network takes the
+/// surface's positions and triangles over (pass an rvalue so that they are not copied).
+Network build_cloth(Surface surface, const NetworkOptions& options, std::string_view name);
 
 }  // namespace ressort::meshes
