@@ -35,6 +35,7 @@ add_library(ressort_engine
   src/integrators/midpoint.cpp
   src/integrators/heun.cpp
   src/integrators/rk4.cpp
+  src/integrators/conjugate_gradient.cpp
   src/integrators/implicit_euler.cpp
   src/integrators/implicit_supports.cpp
   src/integrators/fast_mass_spring.cpp

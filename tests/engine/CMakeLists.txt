@@ -29,6 +29,7 @@ add_executable(engine_tests
   world_surface_test.cpp
   body_collision_test.cpp
   world_checkpoint_test.cpp
+  conjugate_gradient_test.cpp
 )
 target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(engine_tests PRIVATE ressort::engine GTest::gtest_main ressort_warnings)

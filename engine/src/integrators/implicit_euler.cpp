@@ -75,6 +75,7 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
           for (int p = 0; p < 3; ++p)
             A_.insert(3 * neighbours[static_cast<std::size_t>(k)] + p, 3 * r + q) = 0.0;
     A_.makeCompressed();
+    cg_ = ConjugateGradient(A_);
   }
 
   // Offsets of every block, so assembly writes values without searching.
@@ -99,11 +100,10 @@ ImplicitEuler::ImplicitEuler(const Dynamics& dyn) : dyn_(dyn) {
 void ImplicitEuler::solve(const Eigen::VectorXd& rhs, const SolverSettings& settings,
                           SolverStats& stats) {
   ++stats.solves;
-  auto iterate = [&](auto& preconditioner) {
-    preconditioner.compute(A_);
+  auto iterate = [&](const ConjugateGradient::Preconditioner& precondition) {
     // Warm start: Δv changes slowly between steps.
-    const CgResult cg = conjugate_gradient(A_, preconditioner, rhs, dv_, settings.tolerance,
-                                           settings.max_iterations);
+    const CgResult cg = cg_.solve(A_, rhs, dv_, settings.tolerance, settings.max_iterations,
+                                  dyn_.threads(), precondition);
     stats.last_iterations = cg.iterations;
     stats.last_error = cg.error;
     stats.total_iterations += cg.iterations;
@@ -111,10 +111,12 @@ void ImplicitEuler::solve(const Eigen::VectorXd& rhs, const SolverSettings& sett
   };
   switch (settings.method) {
     case LinearSolver::cg_jacobi:
-      iterate(jacobi_);
+      iterate({});
       return;
     case LinearSolver::cg_incomplete_cholesky:
-      iterate(incomplete_cholesky_);
+      incomplete_cholesky_.compute(A_);
+      iterate(
+          [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = incomplete_cholesky_.solve(r); });
       return;
     case LinearSolver::direct_ldlt: {
       // The pattern never changes (solve_constrained rewrites values only): order once.

@@ -4,8 +4,8 @@
 // Or, with SolverSettings::linearization = predicted_position (Bullet's variant), one Newton
 // step from v' = v linearized at q = x + h v: (M − h ∂F/∂v − h² ∂F/∂x(q)) Δv = h F(q, v).
 // Solved on the free particles only (pinned ones filtered out, Baraff & Witkin §5.3) by conjugate
-// gradients with a Jacobi preconditioner (conjugate_gradient.hpp: Eigen's algorithm, sums in a
-// fixed order). The sparse pattern (one 3×3 block per free
+// gradients with a Jacobi preconditioner (conjugate_gradient.hpp: Eigen's algorithm, on the
+// body's threads, sums in an order fixed by chunks). The sparse pattern (one 3×3 block per free
 // particle and per spring or gravitating pair between free particles) is built once; each step
 // only rewrites the values in place through precomputed offsets.
 
@@ -110,8 +110,8 @@ class ImplicitEuler {
   std::vector<Coupling> spring_couplings_;
   std::vector<Coupling> gravitation_couplings_;
   // A_ holds its lower triangle (A is symmetric): every solver reads that half. CG is
-  // conjugate_gradient.hpp's, with these preconditioners.
-  Eigen::DiagonalPreconditioner<double> jacobi_;
+  // conjugate_gradient.hpp's (Jacobi or incomplete Cholesky), on the body's threads.
+  ConjugateGradient cg_;
   Eigen::IncompleteCholesky<double, Eigen::Lower> incomplete_cholesky_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;
   bool analyzed_ = false;        // ldlt_'s ordering and symbolic factorization of A_'s pattern
