@@ -131,8 +131,9 @@ namespace {
 std::vector<std::vector<std::array<int, 3>>> body_triangles(const scene::Scene& scene,
                                                             SurfaceKind kind) {
   std::vector<std::vector<std::array<int, 3>>> t;
-  for (const scene::SceneBody& b : scene.bodies)
-    t.push_back(kind == SurfaceKind::drawn ? b.def.triangles : bullet_faces(b.def));
+  for (std::size_t k = 0; k < scene.bodies.size(); ++k)
+    t.push_back(kind == SurfaceKind::drawn ? scene.bodies[k].triangles()
+                                           : bullet_faces(scene::body_def(scene, k)));
   return t;
 }
 
@@ -142,10 +143,10 @@ std::vector<SurfaceMesh> meshes_at(const scene::Scene& scene, const Eigen::Matri
   std::vector<SurfaceMesh> out;
   for (std::size_t k = 0; k < scene.bodies.size(); ++k) {
     const scene::SceneBody& b = scene.bodies[k];
-    const Eigen::Matrix3Xd xb = x.middleCols(b.first_particle, b.def.size());
+    const Eigen::Matrix3Xd xb = x.middleCols(b.first_particle, b.size());
     SurfaceMesh m;
-    if (kind == SurfaceKind::drawn && b.def.embedding.rows() > 0) {
-      m.vertices = xb * b.def.embedding.transpose();
+    if (kind == SurfaceKind::drawn && b.own.embedding.rows() > 0) {
+      m.vertices = xb * b.own.embedding.transpose();
     } else {
       m.vertices = xb;
     }

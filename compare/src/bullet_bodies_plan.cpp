@@ -49,19 +49,19 @@ void plan_bodies(const scene::Scene& scene, BulletMapping& m) {
   m.bodies.assign(nb, BulletBodyPlan{});
   for (std::size_t b = 0; b < nb; ++b) {
     const scene::SceneBody& body = scene.bodies[b];
-    if (body.first_particle != next || next + body.def.size() > model.size()) {
+    if (body.first_particle != next || next + body.size() > model.size()) {
       throw std::invalid_argument(
           format("body %zu (\"%s\") starts at particle %d, expected %d of %d", b, body.name.c_str(),
                  body.first_particle, next, model.size()));
     }
-    for (int i = next; i < next + body.def.size(); ++i)
+    for (int i = next; i < next + body.size(); ++i)
       owner[static_cast<std::size_t>(i)] = static_cast<int>(b);
     BulletBodyPlan& p = m.bodies[b];
     p.name = body.name;
     p.first_particle = next;
-    p.size = body.def.size();
+    p.size = body.size();
     p.margin = m.collision_margin;
-    next += body.def.size();
+    next += body.size();
   }
   if (next != model.size()) {
     throw std::invalid_argument(
@@ -88,14 +88,14 @@ void plan_bodies(const scene::Scene& scene, BulletMapping& m) {
   for (std::size_t b = 0; b < nb; ++b) {
     const BulletBodyPlan& p = m.bodies[b];
     boxes.push_back(box_of(scene.initial.x.middleCols(p.first_particle, p.size),
-                           0.5 * scene.bodies[b].def.collision.thickness));
+                           0.5 * scene.bodies[b].own.collision.thickness));
     resting[b] = at_rest(model, scene.initial, p.first_particle, p.size, still);
   }
 
   bool any_contact = false;
   for (std::size_t b = 0; b < nb; ++b) {
     const scene::SceneBody& body = scene.bodies[b];
-    const CollisionSettings& c = body.def.collision;
+    const CollisionSettings& c = body.own.collision;
     BulletBodyPlan& p = m.bodies[b];
     if (!has_contact(c)) continue;
     any_contact = true;
@@ -107,14 +107,14 @@ void plan_bodies(const scene::Scene& scene, BulletMapping& m) {
     // keeps ½ (h_A + h_B) and h, ressort's distances (engine/README.md §15).
     p.margin = 0.5 * c.thickness;
     if (!classic || c.with_bodies) {
-      p.faces = bullet_faces(body.def);
-      p.faces_from_lattice = body.def.embedding.rows() > 0;
+      p.faces = bullet_faces(scene::body_def(scene, b));
+      p.faces_from_lattice = body.own.embedding.rows() > 0;
     }
     // Friction regime (one coefficient, as for colliders, compare/README.md §7): μs when the
     // body starts at rest touching another body with contact that is at rest too, else μd.
     bool rests = false;
     for (std::size_t o = 0; o < nb && !rests; ++o) {
-      rests = o != b && resting[b] && resting[o] && scene.bodies[o].def.collision.with_bodies &&
+      rests = o != b && resting[b] && resting[o] && scene.bodies[o].own.collision.with_bodies &&
               c.with_bodies && boxes[b].overlaps(boxes[o]);
     }
     const Surface& s = c.surface;
@@ -148,7 +148,7 @@ void plan_bodies(const scene::Scene& scene, BulletMapping& m) {
       m.limitations.push_back(format(
           "body \"%s\": no faces for Bullet (no triangles%s): only its nodes meet the other "
           "bodies' faces%s",
-          p.name.c_str(), body.def.embedding.rows() > 0 ? " on its particles, and no lattice" : "",
+          p.name.c_str(), body.own.embedding.rows() > 0 ? " on its particles, and no lattice" : "",
           c.self ? ", and it has no self-collision" : ""));
     }
     if (c.self && classic) {
@@ -175,8 +175,8 @@ void plan_bodies(const scene::Scene& scene, BulletMapping& m) {
   // loops over all pairs); a self-colliding body needs VF_DD too.
   for (std::size_t a = 0; a < nb; ++a)
     for (std::size_t b = a + 1; b < nb; ++b) {
-      const CollisionSettings& ca = scene.bodies[a].def.collision;
-      const CollisionSettings& cb = scene.bodies[b].def.collision;
+      const CollisionSettings& ca = scene.bodies[a].own.collision;
+      const CollisionSettings& cb = scene.bodies[b].own.collision;
       const bool bullet_pair =
           classic ? ca.with_bodies && cb.with_bodies : has_contact(ca) && has_contact(cb);
       const bool ressort_pair = ca.with_bodies && cb.with_bodies && filters_pass(ca, cb);
@@ -196,7 +196,7 @@ void plan_bodies(const scene::Scene& scene, BulletMapping& m) {
   // given κ (their kDF touches nothing else).
   std::vector<double> kdf;
   for (std::size_t b = 0; b < nb; ++b)
-    if (has_contact(scene.bodies[b].def.collision) && m.bodies[b].friction > 0.0)
+    if (has_contact(scene.bodies[b].own.collision) && m.bodies[b].friction > 0.0)
       kdf.push_back(m.bodies[b].friction);
   double kappa = 1.0;
   if (!kdf.empty()) {
@@ -206,13 +206,13 @@ void plan_bodies(const scene::Scene& scene, BulletMapping& m) {
     kappa = one ? kdf[0] : std::exp(log_sum / static_cast<double>(kdf.size()));
   }
   for (std::size_t b = 0; b < nb; ++b)
-    if (!has_contact(scene.bodies[b].def.collision)) m.bodies[b].friction = kappa;
+    if (!has_contact(scene.bodies[b].own.collision)) m.bodies[b].friction = kappa;
   for (std::size_t c = 0; c < m.friction.size(); ++c) {
     const double mu = m.friction[c];
     m.friction[c] = mu / kappa;
     if (mu == 0.0) continue;
     for (std::size_t b = 0; b < nb; ++b) {
-      if (!has_contact(scene.bodies[b].def.collision)) continue;
+      if (!has_contact(scene.bodies[b].own.collision)) continue;
       const double effective = m.bodies[b].friction * m.friction[c];
       if (std::abs(effective - mu) <= 1e-12 * mu) continue;
       m.limitations.push_back(format(

@@ -257,7 +257,7 @@ BulletMapping plan_bullet_mapping(const scene::Scene& scene, double h, BulletMod
   BulletMapping m = plan_bullet_mapping(scene.model, scene.initial, h, mode);
   if (scene.bodies.empty()) return m;
   if (scene.bodies.size() == 1) {
-    const CollisionSettings& c = scene.bodies.front().def.collision;
+    const CollisionSettings& c = scene.bodies.front().own.collision;
     if (!c.with_bodies && !c.self) {
       m.bodies.front().name = scene.bodies.front().name;
       return m;  // the network's plan: bit for bit the network's run

@@ -44,7 +44,7 @@ std::vector<double> body_heights(const scene::Scene& scene, const Eigen::Matrix3
                                  const Eigen::Vector3d& up) {
   std::vector<double> heights;
   for (const scene::SceneBody& b : scene.bodies) {
-    const int n = b.def.size();
+    const int n = b.size();
     const auto m = scene.model.mass.segment(b.first_particle, n);
     const Eigen::Vector3d com = x.middleCols(b.first_particle, n) * m / m.sum();
     heights.push_back(up.dot(com));

@@ -54,7 +54,13 @@ scene::Scene scene_of(const std::vector<BodyDef>& defs, const Vector3d& g,
     }
     s.initial.x.middleCols(first, n) = st.x;
     s.initial.v.middleCols(first, n) = st.v;
-    s.bodies.push_back({"body " + std::to_string(b), defs[b], nullptr, first});
+    scene::SceneBody& body = s.bodies.emplace_back();
+    body.name = "body " + std::to_string(b);
+    body.own = defs[b];  // its particles and springs are read from the scene (SceneBody)
+    body.first_particle = first;
+    body.particle_count = n;
+    body.first_spring = s.model.springs.size() - m.springs.size();
+    body.spring_count = m.springs.size();
     first += n;
   }
   s.model.gravity = g;
@@ -105,7 +111,7 @@ TEST(BulletBodies, LatticeBoundaryIsTheCubesSurface) {
 TEST(BulletBodies, EmbeddedJellyCollidesThroughItsLatticeBoundary) {
   const auto jelly = test::shipped_scene("jelly_drop.json");
   if (!jelly) GTEST_SKIP() << "jelly_drop.json not shipped";
-  const BodyDef& def = jelly->bodies.front().def;
+  const BodyDef def = scene::body_def(*jelly, 0);
   ASSERT_GT(def.embedding.rows(), 0);
   const auto faces = bullet_faces(def);
   ASSERT_FALSE(faces.empty());
@@ -126,7 +132,7 @@ TEST(BulletBodies, EmbeddedJellyCollidesThroughItsLatticeBoundary) {
   EXPECT_EQ(intersecting_triangle_pairs(frames[0]), 0);
   // With contact on, the plan says it collides through the lattice and why.
   scene::Scene on = *jelly;
-  on.bodies.front().def.collision.self = true;
+  on.bodies.front().own.collision.self = true;
   const BulletMapping m = plan_bullet_mapping(on, on.settings.dt, BulletMode::deformable_implicit);
   ASSERT_EQ(m.bodies.size(), 1u);
   EXPECT_TRUE(m.bodies[0].faces_from_lattice);
@@ -197,19 +203,19 @@ TEST(BulletBodies, FrictionIsCombinedByTheGeometricMean) {
   }
   EXPECT_FALSE(mentions(m.limitations, "collider 0: μ"));
   // Different μ: the pair is still exact, the floor cannot be for both, and it is said.
-  s.bodies[1].def.collision.surface = {0.2, 0.1, 0.3};
+  s.bodies[1].own.collision.surface = {0.2, 0.1, 0.3};
   m = plan_bullet_mapping(s, 1e-3, BulletMode::deformable_implicit);
   EXPECT_DOUBLE_EQ(m.bodies[0].friction * m.bodies[1].friction, std::sqrt(0.5 * 0.1));
   EXPECT_TRUE(mentions(m.limitations, "collider 0: μ = 0.4, but with body"));
   EXPECT_TRUE(mentions(m.limitations, "μs = 0.2 ≠ μd = 0.1"));
   EXPECT_TRUE(mentions(m.limitations, "restitution e = 0.3"));
   // Filters: ressort keeps them apart, Bullet cannot.
-  s.bodies[1].def.collision.group = 2;
-  s.bodies[0].def.collision.mask = 1;
+  s.bodies[1].own.collision.group = 2;
+  s.bodies[0].own.collision.mask = 1;
   m = plan_bullet_mapping(s, 1e-3, BulletMode::deformable_implicit);
   EXPECT_TRUE(mentions(m.limitations, "their collision filters"));
   // The classic world: max(kDF_A, kDF_B), no self-collision.
-  s.bodies[0].def.collision.self = true;
+  s.bodies[0].own.collision.self = true;
   m = plan_bullet_mapping(s, 1e-3, BulletMode::classic);
   EXPECT_DOUBLE_EQ(m.bodies[0].friction, 0.5);
   EXPECT_FALSE(m.bodies[0].self);

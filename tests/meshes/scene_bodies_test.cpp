@@ -41,18 +41,19 @@ TEST(TwoBodyScene, HoldsAParticleBodyThenAMeshBody) {
   EXPECT_EQ(cloth.name, "cloth");
   EXPECT_EQ(block.first_particle, 0);
   EXPECT_EQ(cloth.first_particle, 8);
-  EXPECT_EQ(block.def.size(), 8);
-  EXPECT_EQ(cloth.def.size(), 16 * 16);
+  EXPECT_EQ(block.size(), 8);
+  EXPECT_EQ(cloth.size(), 16 * 16);
   EXPECT_FALSE(block.mesh);
   ASSERT_TRUE(cloth.mesh);
   EXPECT_EQ(s.mesh, cloth.mesh);  // Scene::mesh: the first mesh body's network
   // The mesh body carries its surface for contact and drawing: 15 × 15 cells of two triangles,
   // over its particles (a cloth needs no embedding).
-  EXPECT_TRUE(block.def.triangles.empty());
-  EXPECT_EQ(cloth.def.triangles.size(), 2u * 15 * 15);
-  EXPECT_EQ(cloth.def.surface_size(), cloth.def.size());
+  EXPECT_TRUE(block.triangles().empty());
+  EXPECT_EQ(cloth.triangles().size(), 2u * 15 * 15);
+  EXPECT_EQ(&cloth.triangles(), &cloth.mesh->triangles);  // held once, by the mesh
+  EXPECT_EQ(scene::body_def(s, 1).surface_size(), cloth.size());
   for (const scene::SceneBody* b : {&block, &cloth}) {
-    const CollisionSettings& c = b->def.collision;
+    const CollisionSettings& c = b->own.collision;
     EXPECT_TRUE(c.with_bodies) << b->name;
     EXPECT_FALSE(c.self) << b->name;
     EXPECT_EQ(c.thickness, 0.005) << b->name;
@@ -67,40 +68,44 @@ TEST(TwoBodyScene, HoldsAParticleBodyThenAMeshBody) {
 
 TEST(TwoBodyScene, TheModelIsBothBodiesOneAfterTheOther) {
   const Scene s = load_scene(test_scenes / "two_bodies.json");
-  const scene::SceneBody& block = s.bodies[0];
-  const scene::SceneBody& cloth = s.bodies[1];
+  // The bodies' definitions, their springs and particles read back from the scene's model.
+  const BodyDef block = scene::body_def(s, 0);
+  const BodyDef cloth = scene::body_def(s, 1);
+  EXPECT_EQ(s.bodies[0].first_spring, 0u);
+  EXPECT_EQ(s.bodies[1].first_spring, s.bodies[0].spring_count);
+  EXPECT_EQ(s.bodies[1].first_spring + s.bodies[1].spring_count, s.model.springs.size());
   ASSERT_EQ(s.model.size(), 8 + 256);
   ASSERT_EQ(s.initial.x.cols(), 8 + 256);
-  EXPECT_EQ(s.initial.x.leftCols(8), block.def.positions);
-  EXPECT_EQ(s.initial.x.rightCols(256), cloth.def.positions);
+  EXPECT_EQ(s.initial.x.leftCols(8), block.positions);
+  EXPECT_EQ(s.initial.x.rightCols(256), cloth.positions);
   EXPECT_EQ(s.initial.v, Eigen::Matrix3Xd::Zero(3, 264));
   for (int i = 0; i < 8; ++i) EXPECT_EQ(s.model.mass[i], 0.05) << i;
-  EXPECT_EQ(s.model.mass.tail(256), cloth.def.masses);
+  EXPECT_EQ(s.model.mass.tail(256), cloth.masses);
   // Springs: the block's as written, then the cloth's with both ends moved past the block.
-  ASSERT_EQ(s.model.springs.size(), block.def.springs.size() + cloth.def.springs.size());
-  for (std::size_t k = 0; k < block.def.springs.size(); ++k) {
-    EXPECT_EQ(s.model.springs[k].i, block.def.springs[k].i) << k;
-    EXPECT_EQ(s.model.springs[k].j, block.def.springs[k].j) << k;
+  ASSERT_EQ(s.model.springs.size(), block.springs.size() + cloth.springs.size());
+  for (std::size_t k = 0; k < block.springs.size(); ++k) {
+    EXPECT_EQ(s.model.springs[k].i, block.springs[k].i) << k;
+    EXPECT_EQ(s.model.springs[k].j, block.springs[k].j) << k;
   }
-  for (std::size_t k = 0; k < cloth.def.springs.size(); ++k) {
-    const Spring& joined = s.model.springs[block.def.springs.size() + k];
-    EXPECT_EQ(joined.i, cloth.def.springs[k].i + 8) << k;
-    EXPECT_EQ(joined.j, cloth.def.springs[k].j + 8) << k;
-    EXPECT_EQ(joined.stiffness, cloth.def.springs[k].stiffness) << k;
-    EXPECT_EQ(joined.rest_length, cloth.def.springs[k].rest_length) << k;
+  for (std::size_t k = 0; k < cloth.springs.size(); ++k) {
+    const Spring& joined = s.model.springs[block.springs.size() + k];
+    EXPECT_EQ(joined.i, cloth.springs[k].i + 8) << k;
+    EXPECT_EQ(joined.j, cloth.springs[k].j + 8) << k;
+    EXPECT_EQ(joined.stiffness, cloth.springs[k].stiffness) << k;
+    EXPECT_EQ(joined.rest_length, cloth.springs[k].rest_length) << k;
   }
   // Pins: the cloth's four corners, re-based; none in the block.
-  ASSERT_EQ(cloth.def.pins.size(), 4u);
+  ASSERT_EQ(cloth.pins.size(), 4u);
   int pinned = 0;
   for (int i = 0; i < s.model.size(); ++i) pinned += s.model.is_pinned(i) ? 1 : 0;
   EXPECT_EQ(pinned, 4);
-  for (const int p : cloth.def.pins) EXPECT_TRUE(s.model.is_pinned(8 + p)) << p;
+  for (const int p : cloth.pins) EXPECT_TRUE(s.model.is_pinned(8 + p)) << p;
   // Loads: the block's particle 7 stays 7, the cloth's particle 120 is 128.
   ASSERT_EQ(s.model.constant_forces.size(), 2u);
   EXPECT_EQ(s.model.constant_forces[0].particle, 7);
   EXPECT_EQ(s.model.constant_forces[0].force, Eigen::Vector3d(0, -0.1, 0));
   EXPECT_EQ(s.model.constant_forces[1].particle, 128);
-  EXPECT_EQ(cloth.def.constant_forces.at(0).particle, 120);  // the body keeps its own numbering
+  EXPECT_EQ(cloth.constant_forces.at(0).particle, 120);  // the body keeps its own numbering
   ASSERT_TRUE(s.model.gravity);
   EXPECT_EQ(*s.model.gravity, Eigen::Vector3d(0, -9.81, 0));
   EXPECT_EQ(s.model.viscous_drag, 0.0);
@@ -124,7 +129,7 @@ TEST(TwoBodyScene, ItsWorldHasBothBodiesAndReadsInTheScenesNumbering) {
   World world = scene::make_world(s, s.settings);
   const std::vector<BodyId> ids = world.bodies();
   ASSERT_EQ(ids.size(), 2u);
-  EXPECT_EQ(world.state(ids[0]).x, s.bodies[0].def.positions);
+  EXPECT_EQ(world.state(ids[0]).x, s.initial.x.leftCols(s.bodies[0].size()));
   EXPECT_EQ(world.triangles(ids[1]).size(), 450u);
   EXPECT_EQ(scene::scene_state(s, world).x, s.initial.x);
   for (int n = 0; n < 20; ++n) ASSERT_TRUE(world.step().ok()) << n;
@@ -233,8 +238,8 @@ TEST_F(BodyFiles, TheJoinedModelRebasesEveryIndex) {
   EXPECT_EQ(s.model.constant_forces[0].particle, 2);
   EXPECT_EQ(s.initial.x.col(3), Eigen::Vector3d(1, 2, 0));
   // The bodies' own definitions keep their local indices, as World::add_body takes them.
-  EXPECT_EQ(s.bodies[1].def.pins, std::vector<int>{1});
-  EXPECT_EQ(s.bodies[1].def.springs.at(0).i, 1);
+  EXPECT_EQ(s.bodies[1].own.pins, std::vector<int>{1});
+  EXPECT_EQ(scene::body_def(s, 1).springs.at(0).i, 1);
   EXPECT_FALSE(s.mesh);
   EXPECT_TRUE(scene::needs_body_world(s));
   EXPECT_FALSE(scene::bodies_collide(s));
@@ -271,7 +276,7 @@ TEST_F(BodyFiles, EveryBodyWithTheSameDragGivesTheModelThatDrag) {
                "\"forces\": {\"viscous_drag\": {\"coefficient\": 0.25}, \"constant\"");
   const Scene s = load_scene(write("drag.json", text));
   EXPECT_EQ(s.model.viscous_drag, 0.25);
-  EXPECT_EQ(s.bodies[1].def.viscous_drag, 0.25);
+  EXPECT_EQ(s.bodies[1].own.viscous_drag, 0.25);
 }
 
 TEST_F(BodyFiles, ASceneOfOneBodyTakesACollisionSection) {
@@ -280,7 +285,7 @@ TEST_F(BodyFiles, ASceneOfOneBodyTakesACollisionSection) {
     "particles": [{"position": [0, 0, 0], "mass": 1}, {"position": [1, 0, 0], "mass": 2}],
     "collision": {"self": true, "thickness": 0.01, "static_friction": 0.6,
                   "dynamic_friction": 0.3, "restitution": 0.2, "group": 2, "mask": 6}})"));
-  const CollisionSettings& c = s.bodies.at(0).def.collision;
+  const CollisionSettings& c = s.bodies.at(0).own.collision;
   EXPECT_FALSE(c.with_bodies);
   EXPECT_TRUE(c.self);
   EXPECT_EQ(c.thickness, 0.01);
@@ -295,8 +300,8 @@ TEST_F(BodyFiles, ASceneOfOneBodyTakesACollisionSection) {
   const Scene off = load_scene(write("off.json", R"({
     "integrator": "rk4", "dt": 0.01, "duration": 1, "frame_rate": 10,
     "particles": [{"position": [0, 0, 0], "mass": 1}]})"));
-  EXPECT_FALSE(off.bodies.at(0).def.collision.with_bodies);
-  EXPECT_EQ(off.bodies.at(0).def.collision.thickness, CollisionSettings{}.thickness);
+  EXPECT_FALSE(off.bodies.at(0).own.collision.with_bodies);
+  EXPECT_EQ(off.bodies.at(0).own.collision.thickness, CollisionSettings{}.thickness);
   EXPECT_FALSE(scene::needs_body_world(off));
 }
 
@@ -315,10 +320,10 @@ TEST_F(BodyFiles, MeshBodiesCarryTheirSurfaceAndEmbedding) {
   const scene::SceneBody& jelly = s.bodies.at(0);
   ASSERT_TRUE(jelly.mesh);
   EXPECT_EQ(s.mesh, jelly.mesh);
-  EXPECT_EQ(jelly.def.size(), 27);  // 3³ lattice nodes
-  EXPECT_EQ(jelly.def.triangles, jelly.mesh->triangles);
-  EXPECT_EQ(jelly.def.embedding.rows(), jelly.mesh->embedding.rows());
-  EXPECT_EQ(jelly.def.embedding.cols(), 27);
+  EXPECT_EQ(jelly.size(), 27);  // 3³ lattice nodes
+  EXPECT_EQ(scene::body_def(s, 0).triangles, jelly.mesh->triangles);
+  EXPECT_EQ(jelly.own.embedding.rows(), jelly.mesh->embedding.rows());
+  EXPECT_EQ(jelly.own.embedding.cols(), 27);
   EXPECT_EQ(s.bodies.at(1).first_particle, 27);
   World world = scene::make_world(s, s.settings);
   EXPECT_EQ(world.surface_vertex_count(world.bodies()[0]), jelly.mesh->embedding.rows());
@@ -334,9 +339,9 @@ TEST_F(BodyFiles, OverridesReachTheBodies) {
                                      "/bodies/-={\"particles\": [{\"position\": [5, 5, 5], "
                                      "\"mass\": 1}]}"});
   EXPECT_EQ(s.model.springs.at(1).stiffness, 400.0);
-  EXPECT_EQ(s.bodies.at(1).def.springs.at(0).stiffness, 400.0);
-  EXPECT_EQ(s.bodies.at(0).def.collision.thickness, 0.01);  // the missing object is created
-  EXPECT_TRUE(s.bodies.at(1).def.collision.with_bodies);
+  EXPECT_EQ(scene::body_def(s, 1).springs.at(0).stiffness, 400.0);
+  EXPECT_EQ(s.bodies.at(0).own.collision.thickness, 0.01);  // the missing object is created
+  EXPECT_TRUE(s.bodies.at(1).own.collision.with_bodies);
   ASSERT_EQ(s.bodies.size(), 3u);  // appended with "-"
   EXPECT_EQ(s.bodies[2].first_particle, 4);
   EXPECT_EQ(s.model.size(), 5);

@@ -145,7 +145,7 @@ TEST(SceneColliders, ABodyStartingInsideAColliderIsRefusedOrPushedOut) {
       // The floor's normal is +y: x − d n changes y only, to y − (y − 0) = 0 exactly.
       EXPECT_EQ(x, Eigen::Vector3d(x0.x(), 0.0, x0.z())) << i;
     }
-    EXPECT_EQ(after.bodies[0].def.positions.col(i), x) << i;
+    EXPECT_EQ(scene::body_def(after, 0).positions.col(i), x) << i;
   }
   EXPECT_EQ(moved, 108);
 

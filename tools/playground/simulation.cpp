@@ -102,7 +102,7 @@ WorldSettings settings_of(const scene::Scene& scene, const Params& p) {
 World make_game_world(const scene::Scene& scene, const WorldSettings& settings) {
   World world(settings, scene.model.gravity);
   for (const Collider& c : scene.model.colliders) world.add_collider(c);
-  for (const scene::SceneBody& b : scene.bodies) world.add_body(b.def);
+  for (std::size_t k = 0; k < scene.bodies.size(); ++k) world.add_body(scene::body_def(scene, k));
   return world;
 }
 

@@ -170,17 +170,19 @@ Facts mesh_facts(const InfoOptions& o) {
   return facts;
 }
 
-BodyFacts body_facts(const scene::SceneBody& b) {
+BodyFacts body_facts(const scene::Scene& scene, const scene::SceneBody& b) {
   BodyFacts f;
   f.name = b.name;
   f.kind = b.mesh ? body_kind_name(body_kind(*b.mesh)) : "particles";
   f.first_particle = b.first_particle;
-  f.particles = b.def.size();
-  f.pinned = static_cast<int>(b.def.pins.size());
-  f.springs = static_cast<int>(b.def.springs.size());
-  f.triangles = static_cast<int>(b.def.triangles.size());
-  f.mass = b.def.masses.size() > 0 ? b.def.masses.sum() : b.def.total_mass;
-  f.collision = b.def.collision;
+  f.particles = b.size();
+  f.pinned = static_cast<int>(b.own.pins.size());
+  f.springs = static_cast<int>(b.spring_count);
+  f.triangles = static_cast<int>(b.triangles().size());
+  // Summed as a vector of its own, as the body's definition held it (the same bits).
+  const Eigen::VectorXd masses = scene.model.mass.segment(b.first_particle, b.size());
+  f.mass = masses.sum();
+  f.collision = b.own.collision;
   return f;
 }
 
@@ -190,7 +192,7 @@ Facts scene_facts(const InfoOptions& o) {
   facts.file = o.file;
   facts.from_scene = true;
   fill_model(facts, scene.model, scene.initial.x, o.iterations);
-  for (const scene::SceneBody& b : scene.bodies) facts.bodies.push_back(body_facts(b));
+  for (const scene::SceneBody& b : scene.bodies) facts.bodies.push_back(body_facts(scene, b));
   if (!scene.mesh) {
     facts.other = facts.total;
     return facts;

@@ -72,13 +72,13 @@ struct SceneSurface {
   }
   /// The surface vertices at the particle positions x (m, scene numbering), 3×vertices.
   Eigen::Matrix3Xd positions(const Eigen::Matrix3Xd& x) const {
-    if (bodies.size() == 1 && bodies.front()->def.size() == x.cols())
+    if (bodies.size() == 1 && bodies.front()->size() == x.cols())
       return bodies.front()->mesh->surface_positions(x);  // the scene's one body
     Eigen::Matrix3Xd out(3, vertices);
     Eigen::Index at = 0;
     for (const scene::SceneBody* b : bodies) {
       const Eigen::Matrix3Xd s =
-          b->mesh->surface_positions(x.middleCols(b->first_particle, b->def.size()));
+          b->mesh->surface_positions(x.middleCols(b->first_particle, b->size()));
       out.middleCols(at, s.cols()) = s;
       at += s.cols();
     }
@@ -125,9 +125,9 @@ std::vector<BodySummary> body_summaries(const scene::Scene& scene, const World& 
     BodySummary s;
     s.name = b.name;
     s.first_particle = b.first_particle;
-    s.particles = b.def.size();
-    s.springs = static_cast<int>(b.def.springs.size());
-    s.triangles = static_cast<int>(b.def.triangles.size());
+    s.particles = b.size();
+    s.springs = static_cast<int>(b.spring_count);
+    s.triangles = static_cast<int>(b.triangles().size());
     const auto m = scene.model.mass.segment(b.first_particle, s.particles);
     const auto x = state.x.middleCols(b.first_particle, s.particles);
     const auto v = state.v.middleCols(b.first_particle, s.particles);

@@ -19,10 +19,12 @@ namespace {
 /// start exactly touching (a jelly set on another) are apart.
 constexpr double kBodyInsideTolerance = 1e-9;
 
-/// The surface vertices' positions at t = 0, 3×S: Σ_i embedding(s, i) x_i, or the particles.
-Eigen::Matrix3Xd surface_positions(const BodyDef& def) {
-  if (def.embedding.rows() == 0) return def.positions;
-  return def.positions * def.embedding.transpose();
+/// The surface vertices' positions of body `b` at t = 0, 3×S: Σ_i embedding(s, i) x_i, or the
+/// particles.
+Eigen::Matrix3Xd surface_positions(const Scene& scene, const SceneBody& b) {
+  const auto x = scene.initial.x.middleCols(b.first_particle, b.size());
+  if (b.own.embedding.rows() == 0) return x;
+  return x * b.own.embedding.transpose();
 }
 
 /// True when every edge of the triangles is shared by exactly two of them: a closed surface,
@@ -93,15 +95,15 @@ void check_bodies_apart(std::string_view file, const JsonNode& bodies, const Sce
   std::vector<Eigen::Matrix3Xd> surfaces;
   std::vector<char> has_inside;
   for (const SceneBody& b : scene.bodies) {
-    surfaces.push_back(surface_positions(b.def));
-    has_inside.push_back(b.def.collision.with_bodies && closed(b.def.triangles) ? 1 : 0);
+    surfaces.push_back(surface_positions(scene, b));
+    has_inside.push_back(b.own.collision.with_bodies && closed(b.triangles()) ? 1 : 0);
   }
   for (std::size_t a = 0; a < n; ++a) {
-    const BodyDef& A = scene.bodies[a].def;
-    if (!A.collision.with_bodies) continue;
+    const SceneBody& A = scene.bodies[a];
+    if (!A.own.collision.with_bodies) continue;
     for (std::size_t b = 0; b < n; ++b) {
-      const BodyDef& B = scene.bodies[b].def;
-      if (b == a || !has_inside[b] || !filters_pass(A.collision, B.collision)) continue;
+      const SceneBody& B = scene.bodies[b];
+      if (b == a || !has_inside[b] || !filters_pass(A.own.collision, B.own.collision)) continue;
       const Eigen::Matrix3Xd& y = surfaces[b];
       const Eigen::Vector3d lo = y.rowwise().minCoeff(), hi = y.rowwise().maxCoeff();
       int inside = 0;
@@ -109,8 +111,8 @@ void check_bodies_apart(std::string_view file, const JsonNode& bodies, const Sce
       for (Eigen::Index s = 0; s < surfaces[a].cols(); ++s) {
         const Eigen::Vector3d p = surfaces[a].col(s);
         if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) continue;
-        if (std::abs(winding_number(y, B.triangles, p)) <= 0.5) continue;
-        const double depth = surface_distance(y, B.triangles, p);
+        if (std::abs(winding_number(y, B.triangles(), p)) <= 0.5) continue;
+        const double depth = surface_distance(y, B.triangles(), p);
         if (depth <= kBodyInsideTolerance) continue;
         ++inside;
         deepest = std::max(deepest, depth);

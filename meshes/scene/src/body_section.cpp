@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "finite_check.hpp"
@@ -191,17 +192,18 @@ void read_collision(const JsonNode& node, CollisionSettings& c) {
   }
 }
 
-/// A body definition from a mesh network (its particles, pins and springs). The springs are
-/// moved, not copied: the scene holds them once, in the body (SceneBody::mesh).
+/// A body definition from a mesh network (its particles, pins and springs). The masses and
+/// springs are moved, not copied: the scene holds them once (SceneBody).
 BodyDef mesh_body(Model& model, State initial) {
   BodyDef def;
-  def.positions = std::move(initial.x);
-  def.velocities = std::move(initial.v);
-  def.masses = model.mass;
-  def.springs = std::move(model.springs);
-  model.springs.clear();
   for (int i = 0; i < model.size(); ++i)
     if (model.is_pinned(i)) def.pins.push_back(i);
+  def.positions = std::move(initial.x);
+  def.velocities = std::move(initial.v);
+  def.masses = std::move(model.mass);
+  model.mass = {};
+  def.springs = std::move(model.springs);
+  model.springs.clear();
   return def;
 }
 
@@ -235,11 +237,12 @@ BodyRead read_body(const JsonNode& node, BodyForm form, const std::filesystem::p
   if (const auto overflow = find_overflow(def, body.mesh != nullptr)) {
     fail(file_name, node.pointer() + overflow->where, overflow->problem, nullptr, overflow->fix);
   }
-  // The surface (a mesh's triangles and embedding) for drawing and contact.
+  // The surface for drawing and contact: a mesh's embedding (none for a cloth), and its
+  // triangles, which stay the mesh's (SceneBody::triangles) unless the probe below needs them.
   if (body.mesh) {
-    const BodyDef surface = meshes::body_def(*body.mesh);  // no springs left to copy
-    def.triangles = surface.triangles;
-    def.embedding = surface.embedding;
+    BodyDef surface = meshes::body_def(*body.mesh);  // no positions, masses or springs left
+    def.embedding = std::move(surface.embedding);
+    if (def.collision.self) def.triangles = std::move(surface.triangles);
   }
   // A self-colliding surface must be thinner than half its shortest edge: a rule of
   // World::add_body (it needs the surface's edges), asked of the engine itself so that the scene
@@ -252,6 +255,7 @@ BodyRead read_body(const JsonNode& node, BodyForm form, const std::filesystem::p
       refuse(file_name, node.pointer(), e.issue());
     }
   }
+  if (body.mesh) def.triangles = {};
   return body;
 }
 

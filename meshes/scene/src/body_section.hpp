@@ -35,10 +35,12 @@ enum class BodyForm {
 /// A body read and checked.
 struct BodyRead {
   /// Particles, springs, pins, loads, drag, gravitation and collision settings (local indices),
-  /// accepted by check_body, rest lengths left out filled in with the initial distance, and the
-  /// mesh's surface triangles and embedding for a mesh body.
+  /// accepted by check_body, rest lengths left out filled in with the initial distance, and a
+  /// mesh body's embedding; a mesh body's triangles are mesh->triangles, not copied here.
   BodyDef def;
-  std::shared_ptr<const meshes::Network> mesh;    ///< its "mesh" section's network, or null
+  /// Its "mesh" section's network, or null; its rest positions, masses and springs are moved
+  /// into `def` (empty there).
+  std::shared_ptr<const meshes::Network> mesh;
   std::vector<std::filesystem::path> mesh_files;  ///< the files its "mesh" section read
 };
 

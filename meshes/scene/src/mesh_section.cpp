@@ -6,6 +6,7 @@
 #include <new>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "ressort/meshes/load_network.hpp"
 #include "ressort/meshes/mesh_error.hpp"
@@ -184,8 +185,9 @@ MeshBody read_mesh(const JsonNode& body, const JsonNode& mesh,
          std::string("cannot load it: ") + e.what());
   }
   MeshBody out;
-  out.initial.x = network->rest;
-  out.initial.v.setZero(3, network->rest.cols());
+  // The rest shape is the initial state, moved: the scene holds positions once (Scene::initial).
+  out.initial.x = std::move(network->rest);
+  out.initial.v.setZero(3, out.initial.x.cols());
   if (const auto v = mesh.optional_member("velocity")) {
     out.initial.v.colwise() = v->vector3("initial velocity [vx, vy, vz] of every particle in m/s");
   }

@@ -13,9 +13,10 @@
 namespace ressort::scene::detail {
 
 /// The network a "mesh" section becomes and the body's initial state (the mesh's rest shape,
-/// and "velocity" on every particle).
+/// moved out of the network, and "velocity" on every particle).
 struct MeshBody {
-  /// Never null; not yet shared, so read_body can move its springs into the body definition.
+  /// Never null; not yet shared, so read_body can move its masses and springs into the body
+  /// definition. Its `rest` is empty: moved into `initial`.
   std::shared_ptr<meshes::Network> network;
   State initial;                             ///< x m, v m/s, 3×N
   std::vector<std::filesystem::path> files;  ///< the files read (meshes::mesh_input_files)

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "bodies_apart.hpp"
 #include "body_section.hpp"
@@ -136,25 +137,23 @@ enum class Inside {
 /// body and how many particles.
 void start_outside(const JsonNode& node, const Collider& c, Scene& scene, Inside what) {
   const bool push_out = what == Inside::push_out;
-  for (SceneBody& body : scene.bodies) {
+  for (const SceneBody& body : scene.bodies) {
     int inside = 0;
     double deepest = 0.0;
-    for (int i = 0; i < body.def.size(); ++i) {
-      const SurfaceDistance d = surface_distance(c, body.def.positions.col(i));
+    for (int i = body.first_particle; i < body.first_particle + body.size(); ++i) {
+      const SurfaceDistance d = surface_distance(c, scene.initial.x.col(i));
       if (!(d.distance < -kInsideTolerance)) continue;
       ++inside;
       deepest = std::max(deepest, -d.distance);
       if (!push_out) continue;
-      const Eigen::Vector3d x = body.def.positions.col(i) - d.distance * d.normal;
-      body.def.positions.col(i) = x;
-      scene.initial.x.col(body.first_particle + i) = x;
+      const Eigen::Vector3d x = scene.initial.x.col(i) - d.distance * d.normal;
+      scene.initial.x.col(i) = x;
     }
     if (inside == 0 || push_out) continue;
     const std::string problem =
-        std::to_string(inside) + " of the " + std::to_string(body.def.size()) +
-        " particles of body '" + body.name + "' " +
-        (what == Inside::refuse ? "start" : "are still") + " inside this collider (the deepest " +
-        detail::render(deepest) + " m below its surface)";
+        std::to_string(inside) + " of the " + std::to_string(body.size()) + " particles of body '" +
+        body.name + "' " + (what == Inside::refuse ? "start" : "are still") +
+        " inside this collider (the deepest " + detail::render(deepest) + " m below its surface)";
     if (what == Inside::refuse) {
       node.fail(problem,
                 "move the body out of it (its particles' positions, or its mesh's translation), "
@@ -270,43 +269,84 @@ std::string shortest(double value) {
   return std::string(text, end);
 }
 
-/// Scene::model and Scene::initial from the bodies: masses and states one after the other,
-/// pins, springs and constant loads re-based on each body's first particle; the drag (equal for
-/// every body, checked by the caller) and a single body's gravitation as they are.
+/// Frees what the scene's model and initial state hold of a body (SceneBody): its positions,
+/// velocities, masses and springs, and a mesh body's triangles (its mesh's).
+void release_joined(SceneBody& b) {
+  b.own.positions = {};
+  b.own.velocities = {};
+  b.own.masses = {};
+  b.own.springs = {};
+  if (b.mesh) b.own.triangles = {};
+}
+
+/// Scene::model and Scene::initial from the bodies (each SceneBody::own still a whole
+/// definition): masses and states one after the other, pins, springs and constant loads re-based
+/// on each body's first particle; the drag (equal for every body, checked by the caller) and a
+/// single body's gravitation as they are; each body's own arrays then released (release_joined).
 void join_bodies(Scene& scene) {
-  if (scene.bodies.size() == 1) {  // exactly what a scene of one body gives
-    scene.model = to_model(scene.bodies[0].def);
-    scene.initial = initial_state(scene.bodies[0].def);
-    return;
-  }
-  const SceneBody& last = scene.bodies.back();
-  const int n = last.first_particle + last.def.size();
   Model& model = scene.model;
-  model.mass.resize(n);
-  scene.initial.x.resize(3, n);
-  scene.initial.v.resize(3, n);
-  bool any_pin = false;
-  for (const SceneBody& b : scene.bodies) any_pin = any_pin || !b.def.pins.empty();
-  if (any_pin) model.pinned.assign(static_cast<std::size_t>(n), false);
-  for (const SceneBody& b : scene.bodies) {
-    const Model part = to_model(b.def);
-    const State start = initial_state(b.def);
-    const int first = b.first_particle, count = b.def.size();
-    model.mass.segment(first, count) = part.mass;
-    scene.initial.x.middleCols(first, count) = start.x;
-    scene.initial.v.middleCols(first, count) = start.v;
-    for (const int p : b.def.pins) model.pinned[static_cast<std::size_t>(first + p)] = true;
-    for (Spring s : part.springs) {
-      s.i += first;
-      s.j += first;
-      model.springs.push_back(s);
-    }
-    for (ConstantForce f : part.constant_forces) {
-      f.particle += first;
-      model.constant_forces.push_back(f);
-    }
+  std::size_t first_spring = 0;
+  for (SceneBody& b : scene.bodies) {
+    b.particle_count = b.own.size();
+    b.first_spring = first_spring;
+    b.spring_count = b.own.springs.size();
+    first_spring += b.spring_count;
   }
-  model.viscous_drag = scene.bodies[0].def.viscous_drag;
+  if (scene.bodies.size() == 1) {
+    // Exactly what a scene of one body gives (to_model, initial_state), moved instead of copied.
+    BodyDef& def = scene.bodies[0].own;
+    const int n = def.size();
+    scene.initial.x = std::move(def.positions);
+    scene.initial.v =
+        def.velocities.size() > 0 ? std::move(def.velocities) : Eigen::Matrix3Xd::Zero(3, n);
+    if (def.masses.size() > 0)
+      model.mass = std::move(def.masses);
+    else
+      model.mass = Eigen::VectorXd::Constant(n, def.total_mass / static_cast<double>(n));
+    if (!def.pins.empty()) {
+      model.pinned.assign(static_cast<std::size_t>(n), false);
+      for (const int p : def.pins) model.pinned[static_cast<std::size_t>(p)] = true;
+    }
+    model.springs = std::move(def.springs);
+    model.viscous_drag = def.viscous_drag;
+    model.gravitation = def.gravitation;
+    model.constant_forces = def.constant_forces;
+  } else {
+    int n = 0;
+    std::size_t springs = 0;
+    for (const SceneBody& b : scene.bodies) {
+      n += b.own.size();
+      springs += b.own.springs.size();
+    }
+    model.mass.resize(n);
+    scene.initial.x.resize(3, n);
+    scene.initial.v.resize(3, n);
+    model.springs.reserve(springs);
+    bool any_pin = false;
+    for (const SceneBody& b : scene.bodies) any_pin = any_pin || !b.own.pins.empty();
+    if (any_pin) model.pinned.assign(static_cast<std::size_t>(n), false);
+    for (SceneBody& b : scene.bodies) {
+      const Model part = to_model(b.own);
+      const State start = initial_state(b.own);
+      const int first = b.first_particle, count = b.own.size();
+      model.mass.segment(first, count) = part.mass;
+      scene.initial.x.middleCols(first, count) = start.x;
+      scene.initial.v.middleCols(first, count) = start.v;
+      for (const int p : b.own.pins) model.pinned[static_cast<std::size_t>(first + p)] = true;
+      for (Spring s : part.springs) {
+        s.i += first;
+        s.j += first;
+        model.springs.push_back(s);
+      }
+      for (ConstantForce f : part.constant_forces) {
+        f.particle += first;
+        model.constant_forces.push_back(f);
+      }
+      release_joined(b);
+    }
+    model.viscous_drag = scene.bodies[0].own.viscous_drag;
+  }
+  for (SceneBody& b : scene.bodies) release_joined(b);
 }
 
 /// "forces" of a scene with "bodies": the world's gravity only; the other terms are each body's.
@@ -374,22 +414,25 @@ void read_bodies(const JsonNode& root, const JsonNode& list, const std::filesyst
     }
     BodyRead body = read_body(node, BodyForm::element, file, file_name, gravity);
     // The model has one viscous drag ν for all its particles (Model::viscous_drag).
-    if (k > 0 && body.def.viscous_drag != scene.bodies[0].def.viscous_drag) {
+    if (k > 0 && body.def.viscous_drag != scene.bodies[0].own.viscous_drag) {
       // The coefficients as numbers, not JSON (a body without drag has 0, not 0.0).
       detail::fail(file_name, node.pointer() + "/forces/viscous_drag",
                    "differs from the drag of /bodies/0, " +
-                       shortest(scene.bodies[0].def.viscous_drag) + " N·s/m, got " +
+                       shortest(scene.bodies[0].own.viscous_drag) + " N·s/m, got " +
                        shortest(body.def.viscous_drag),
                    nullptr,
                    "the scene's model has one viscous drag for every particle: give every body "
                    "the same coefficient, or none");
     }
     const int first =
-        k == 0 ? 0 : scene.bodies.back().first_particle + scene.bodies.back().def.size();
+        k == 0 ? 0 : scene.bodies.back().first_particle + scene.bodies.back().own.size();
     if (!scene.mesh && body.mesh) scene.mesh = body.mesh;  // the first mesh body's, as before
     scene.inputs.insert(scene.inputs.end(), body.mesh_files.begin(), body.mesh_files.end());
-    scene.bodies.push_back(
-        SceneBody{std::move(name), std::move(body.def), std::move(body.mesh), first});
+    SceneBody& added = scene.bodies.emplace_back();
+    added.name = std::move(name);
+    added.own = std::move(body.def);
+    added.mesh = std::move(body.mesh);
+    added.first_particle = first;
   }
   join_bodies(scene);
 }
@@ -441,11 +484,13 @@ Scene read_scene(const JsonNode& root, const std::filesystem::path& file,
     read_bodies(root, *list, file, file_name, scene, gravity);
   } else {
     BodyRead body = read_body(root, BodyForm::scene, file, file_name, gravity);
-    scene.model = to_model(body.def);
-    scene.initial = initial_state(body.def);
     scene.mesh = body.mesh;
     scene.inputs.insert(scene.inputs.end(), body.mesh_files.begin(), body.mesh_files.end());
-    scene.bodies.push_back(SceneBody{scene.name, std::move(body.def), std::move(body.mesh), 0});
+    SceneBody& added = scene.bodies.emplace_back();
+    added.name = scene.name;
+    added.own = std::move(body.def);
+    added.mesh = std::move(body.mesh);
+    join_bodies(scene);
   }
   scene.model.gravity = gravity;
 

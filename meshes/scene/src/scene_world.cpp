@@ -9,7 +9,7 @@ namespace ressort::scene {
 
 bool bodies_collide(const Scene& scene) {
   return std::any_of(scene.bodies.begin(), scene.bodies.end(), [](const SceneBody& b) {
-    return b.def.collision.with_bodies || b.def.collision.self;
+    return b.own.collision.with_bodies || b.own.collision.self;
   });
 }
 
@@ -17,11 +17,28 @@ bool needs_body_world(const Scene& scene) {
   return scene.bodies.size() != 1 || bodies_collide(scene);
 }
 
+BodyDef body_def(const Scene& scene, std::size_t k) {
+  const SceneBody& b = scene.bodies[k];
+  BodyDef def = b.own;
+  const int first = b.first_particle, n = b.size();
+  def.positions = scene.initial.x.middleCols(first, n);
+  def.velocities = scene.initial.v.middleCols(first, n);
+  def.masses = scene.model.mass.segment(first, n);
+  const auto springs = scene.model.springs.begin() + static_cast<std::ptrdiff_t>(b.first_spring);
+  def.springs.assign(springs, springs + static_cast<std::ptrdiff_t>(b.spring_count));
+  for (Spring& s : def.springs) {
+    s.i -= first;
+    s.j -= first;
+  }
+  if (b.mesh) def.triangles = b.mesh->triangles;
+  return def;
+}
+
 World make_world(const Scene& scene, const WorldSettings& settings) {
   if (!needs_body_world(scene)) return World(scene.model, scene.initial, settings);
   World world(settings, scene.model.gravity);
   for (const Collider& c : scene.model.colliders) world.add_collider(c);
-  for (const SceneBody& b : scene.bodies) world.add_body(b.def);
+  for (std::size_t k = 0; k < scene.bodies.size(); ++k) world.add_body(body_def(scene, k));
   return world;
 }
 
@@ -37,10 +54,11 @@ World make_world(const Scene& scene, const WorldSettings& settings, const State&
   if (!needs_body_world(scene)) return World(scene.model, start, settings);
   World world(settings, scene.model.gravity);
   for (const Collider& c : scene.model.colliders) world.add_collider(c);
-  for (const SceneBody& b : scene.bodies) {
-    BodyDef def = b.def;
-    def.positions = start.x.middleCols(b.first_particle, b.def.size());
-    def.velocities = start.v.middleCols(b.first_particle, b.def.size());
+  for (std::size_t k = 0; k < scene.bodies.size(); ++k) {
+    const SceneBody& b = scene.bodies[k];
+    BodyDef def = body_def(scene, k);
+    def.positions = start.x.middleCols(b.first_particle, b.size());
+    def.velocities = start.v.middleCols(b.first_particle, b.size());
     world.add_body(def);
   }
   return world;
@@ -78,7 +96,7 @@ void set_scene_state(const Scene& scene, World& world, const State& state) {
   const std::vector<BodyId> ids = world.bodies();
   for (std::size_t k = 0; k < ids.size(); ++k) {
     const int first = scene.bodies[k].first_particle;
-    const int n = scene.bodies[k].def.size();
+    const int n = scene.bodies[k].size();
     State b;
     b.x = state.x.middleCols(first, n);
     b.v = state.v.middleCols(first, n);
@@ -126,8 +144,10 @@ double scene_omega_max(const Scene& scene) {
   if (!needs_body_world(scene))
     return estimate_omega_max(scene.model, scene.initial.x).power_iteration;
   double omega = 0.0;
-  for (const SceneBody& b : scene.bodies)
-    omega = std::max(omega, estimate_omega_max(to_model(b.def), b.def.positions).power_iteration);
+  for (std::size_t k = 0; k < scene.bodies.size(); ++k) {
+    const BodyDef def = body_def(scene, k);
+    omega = std::max(omega, estimate_omega_max(to_model(def), def.positions).power_iteration);
+  }
   return omega;
 }
 

@@ -3,12 +3,13 @@
 /// A scene: one network, its initial state and how long and how finely to simulate it. Loaded
 /// from a JSON scene file by load_scene() (format: meshes/scene/README.md).
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
-
 #include <vector>
 
 #include "ressort/body_def.hpp"
@@ -19,17 +20,34 @@
 
 namespace ressort::scene {
 
-/// One body of a scene: its definition as World::add_body takes it (local particle indices,
-/// surface, embedding, collision settings), and where its particles sit in Scene::model and
-/// Scene::initial, which hold the bodies one after the other in file order.
+/// One body of a scene. Its particles and springs are held once, by the scene: they are the
+/// columns [first_particle, first_particle + particle_count) of Scene::initial and entries of
+/// Scene::model, its springs the range [first_spring, first_spring + spring_count) of
+/// Scene::model.springs (particle indices in the scene's numbering). body_def(scene, k) makes
+/// the definition World::add_body takes. (A 256² cloth's springs are 8.3 MB: held in the body
+/// and again in the joined model, they were a fifth of a run's memory.)
 struct SceneBody {
   std::string name;  ///< its "name", or the scene's name for a scene of one body
-  BodyDef def;       ///< particles, springs, pins, loads, surface and collision, local indices
-  /// Its "mesh" section's network, or null: surface, embedding, spring kinds and import
-  /// report. Its model's springs are moved into `def` (the network is held once): they are
-  /// def.springs, in the order of the network's kinds.
+  /// What the body holds of its definition itself, in local particle indices: pins, constant
+  /// loads, viscous drag, gravitation, embedding, aerodynamics and collision settings, and the
+  /// triangles of a body without a mesh (a mesh body's are mesh->triangles). Its positions,
+  /// velocities, masses and springs are empty: they are the scene's (see above).
+  BodyDef own;
+  /// Its "mesh" section's network, or null: surface triangles, embedding, spring kinds, topology
+  /// and import report. Its rest positions, masses and springs are moved into the scene (empty
+  /// here); its springs are the body's, in the order of the network's kinds.
   std::shared_ptr<const meshes::Network> mesh;
-  int first_particle = 0;  ///< index of its particle 0 in model / initial
+  int first_particle = 0;        ///< index of its particle 0 in model / initial
+  int particle_count = 0;        ///< its number of particles (≥ 1)
+  std::size_t first_spring = 0;  ///< index of its first spring in model.springs
+  std::size_t spring_count = 0;  ///< its number of springs
+
+  /// Number of particles.
+  int size() const { return particle_count; }
+  /// The surface triangles over its surface vertices (BodyDef::triangles): the mesh's, or its own.
+  const std::vector<std::array<int, 3>>& triangles() const {
+    return mesh ? mesh->triangles : own.triangles;
+  }
 };
 
 /// Everything needed to build a World and run it for a fixed time.
@@ -45,8 +63,8 @@ struct Scene {
   /// body order (paths as resolved), so that a checkpoint can tell when any of them changed.
   std::vector<std::filesystem::path> inputs;
   /// The network of the scene's "mesh" section (surface, embedding, spring kinds, import
-  /// report), or null for a scene that lists its particles; its springs are the body's
-  /// (SceneBody::mesh).
+  /// report), or null for a scene that lists its particles; the first mesh body's
+  /// SceneBody::mesh.
   std::shared_ptr<const meshes::Network> mesh;
   /// The scene's bodies, at least one: the one body of a scene without a "bodies" list.
   /// `model` and `initial` are all of them concatenated (without the contacts between them:
@@ -58,5 +76,10 @@ struct Scene {
   /// guarantees 1 ≤ step_count() ≤ 10¹².
   std::int64_t step_count() const { return std::llround(duration / settings.dt); }
 };
+
+/// The definition of body k of `scene` as World::add_body takes it: SceneBody::own with the
+/// body's positions, velocities, masses and springs from the scene (local indices), and a mesh
+/// body's triangles. A copy: a world of several bodies makes one for each add_body.
+BodyDef body_def(const Scene& scene, std::size_t k);
 
 }  // namespace ressort::scene
