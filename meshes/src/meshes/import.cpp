@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -313,10 +314,20 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
   ImportReport& report = surface.report;
   report.meshes = static_cast<int>(instances.size());
   const Eigen::Affine3d placement = placement_transform(options.placement);
-  std::vector<Eigen::Vector3d> input;
+  // The input vertices go straight into their matrix, sized for every vertex of every instance
+  // (an OBJ's assimp mesh has one per face corner, all used) and cut to those used below: no
+  // vector of them beside it (6 MB each for a 256² quad cloth).
+  std::size_t file_vertices = 0, file_faces = 0;
+  for (const MeshInstance& instance : instances) {
+    file_vertices += scene->mMeshes[instance.mesh]->mNumVertices;
+    file_faces += scene->mMeshes[instance.mesh]->mNumFaces;
+  }
+  Eigen::Matrix3Xd positions(3, static_cast<Eigen::Index>(file_vertices));
+  Eigen::Index inputs = 0;
   std::vector<RawTriangle> raw;
+  raw.reserve(file_faces);
   std::vector<std::pair<std::array<int, 4>, std::array<std::size_t, 2>>> raw_quads;
-  std::size_t file_vertices = 0;
+  file_vertices = 0;
   for (std::size_t k = 0; k < instances.size(); ++k) {
     const MeshInstance& instance = instances[k];
     const aiMesh& mesh = *scene->mMeshes[instance.mesh];
@@ -340,8 +351,8 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
                    std::to_string(mesh.mNumVertices) + " vertices)");
         }
         if (global[v] < 0) {
-          global[v] = static_cast<int>(input.size());
-          input.push_back(map * vertex(mesh, v));
+          global[v] = static_cast<int>(inputs);
+          positions.col(inputs++) = map * vertex(mesh, v);
         }
         t.corners[c] = global[v];
       }
@@ -380,10 +391,9 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
   }
 
   // Coordinates: finite and of a sensible size.
-  Eigen::Matrix3Xd positions(3, static_cast<Eigen::Index>(input.size()));
-  for (std::size_t i = 0; i < input.size(); ++i) {
-    positions.col(static_cast<Eigen::Index>(i)) = input[i];
-    if (!input[i].allFinite()) {
+  if (inputs < positions.cols()) positions.conservativeResize(3, inputs);
+  for (Eigen::Index i = 0; i < inputs; ++i) {
+    if (!positions.col(i).allFinite()) {
       fail_at_obj_line(file, name, "give finite coordinates");
       fail(name, 0, "a vertex has a coordinate that is not a finite number (NaN or infinite)",
            "give finite coordinates");
@@ -406,8 +416,8 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
 
   // Weld by position, then map triangles and quads onto the particles.
   report.weld_distance = options.weld_tolerance * diagonal;
-  const detail::Weld weld = detail::weld_positions(positions, report.weld_distance);
-  report.welded = static_cast<int>(input.size() - weld.first_input.size());
+  detail::Weld weld = detail::weld_positions(positions, report.weld_distance);
+  report.welded = static_cast<int>(inputs) - static_cast<int>(weld.first_input.size());
   const auto particle = [&](int v) { return weld.particle_of[static_cast<std::size_t>(v)]; };
 
   // Degenerate and duplicate triangles: refused unless the caller asks to drop them.
@@ -415,7 +425,18 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
   std::size_t first_degenerate = raw.size(), first_duplicate = raw.size();
   std::string degenerate_why;
   bool weld_can_help = false;  // a degenerate or duplicate triangle made by welding apart corners
-  std::set<std::array<int, 3>> faces_seen;
+  // The other triangles by their sorted particles, then by position: in each run of the same
+  // three particles all but the first are duplicates (a std::set of them took a 48-byte node a
+  // triangle, 6 MB for a 256² quad cloth).
+  struct Corners {
+    std::array<int, 3> sorted;
+    std::uint32_t triangle;
+    bool operator<(const Corners& o) const {
+      return sorted != o.sorted ? sorted < o.sorted : triangle < o.triangle;
+    }
+  };
+  std::vector<Corners> faces;
+  faces.reserve(raw.size());
   for (std::size_t t = 0; t < raw.size(); ++t) {
     std::array<int, 3> p{};
     for (int c = 0; c < 3; ++c)
@@ -431,9 +452,7 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
       for (std::size_t e = 0; e < 3; ++e) {
         const std::size_t f = (e + 1) % 3;
         const auto& k = raw[t].corners;
-        if (p[e] == p[f] &&
-            input[static_cast<std::size_t>(k[e])] != input[static_cast<std::size_t>(k[f])])
-          weld_can_help = true;
+        if (p[e] == p[f] && positions.col(k[e]) != positions.col(k[f])) weld_can_help = true;
       }
     } else {
       const double longest =
@@ -452,20 +471,23 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
     }
     std::array<int, 3> sorted = p;
     std::sort(sorted.begin(), sorted.end());
-    if (!faces_seen.insert(sorted).second) {
-      const auto& k = raw[t].corners;
-      for (int c = 0; c < 3; ++c) {
-        const std::size_t v = static_cast<std::size_t>(k[static_cast<std::size_t>(c)]);
-        const int founder =
-            weld.first_input[static_cast<std::size_t>(p[static_cast<std::size_t>(c)])];
-        if (input[v] != input[static_cast<std::size_t>(founder)]) weld_can_help = true;
-      }
-      keep[t] = 0;
-      ++report.dropped_duplicate;
-      if (first_duplicate == raw.size()) first_duplicate = t;
-    }
+    faces.push_back({sorted, static_cast<std::uint32_t>(t)});
   }
-  faces_seen.clear();  // 48 bytes a triangle: not held through what follows
+  std::sort(faces.begin(), faces.end());
+  for (std::size_t r = 1; r < faces.size(); ++r) {
+    if (faces[r].sorted != faces[r - 1].sorted) continue;
+    const std::size_t t = faces[r].triangle;
+    const auto& k = raw[t].corners;
+    for (int c = 0; c < 3; ++c) {
+      const int v = k[static_cast<std::size_t>(c)];
+      const int founder = weld.first_input[static_cast<std::size_t>(particle(v))];
+      if (positions.col(v) != positions.col(founder)) weld_can_help = true;
+    }
+    keep[t] = 0;
+    ++report.dropped_duplicate;
+    first_duplicate = std::min(first_duplicate, t);
+  }
+  faces = {};
   if (!options.drop_degenerate) {
     // Lowering the weld tolerance is advice only when welding made the bad triangles.
     const std::string fix =
@@ -523,6 +545,20 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
     surface.quads.push_back(q);
     surface.quad_triangles.push_back({kept_index[halves[0]], kept_index[halves[1]]});
   }
+  // What the groups need of the raw triangles: the instance of each kept one. The rest of the
+  // merge is freed before the OBJ renumbering, which holds its own arrays.
+  std::vector<int> kept_instance;
+  kept_instance.reserve(surface.triangles.size());
+  for (std::size_t t = 0; t < raw.size(); ++t)
+    if (keep[t]) kept_instance.push_back(raw[t].instance);
+  positions = {};
+  weld = {};
+  raw = {};
+  raw_quads = {};
+  keep = {};
+  kept_index = {};
+  index = {};
+  founders = {};
 
   if (is_obj(file)) {
     follow_obj_vertex_order(file, placement, std::max(report.weld_distance, 1e-6 * diagonal),
@@ -538,13 +574,11 @@ Surface import_surface(const std::filesystem::path& file, const ImportOptions& o
     if (inserted) order.push_back(group);
     it->second.insert(tri.begin(), tri.end());
   };
-  for (std::size_t t = 0, kept = 0; t < raw.size(); ++t) {
-    if (!keep[t]) continue;
-    const MeshInstance& instance = instances[static_cast<std::size_t>(raw[t].instance)];
+  for (std::size_t kept = 0; kept < kept_instance.size(); ++kept) {
+    const MeshInstance& instance = instances[static_cast<std::size_t>(kept_instance[kept])];
     const std::string& mesh_name = mesh_names[instance.mesh];
     add(mesh_name, surface.triangles[kept]);
     if (instance.node_name != mesh_name) add(instance.node_name, surface.triangles[kept]);
-    ++kept;
   }
   for (const std::string& group : order) {
     const auto& vertices = by_name[group];

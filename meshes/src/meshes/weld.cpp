@@ -23,7 +23,9 @@ struct CellHash {
   }
 };
 
-using CellMap = std::unordered_map<std::array<std::int64_t, 3>, std::vector<int>, CellHash>;
+/// Cell → the last particle founded in it; the earlier ones are chained by Weld's `earlier`
+/// (a vector of founders per cell was one more small block per particle).
+using CellMap = std::unordered_map<std::array<std::int64_t, 3>, int, CellHash>;
 
 /// The bits of a coordinate, with −0 folded onto +0 so they weld.
 std::int64_t bits(double v) {
@@ -41,6 +43,7 @@ Weld weld_positions(const Eigen::Matrix3Xd& positions, double tolerance) {
   weld.particle_of.resize(static_cast<std::size_t>(n));
   CellMap cells;
   cells.reserve(static_cast<std::size_t>(n));
+  std::vector<int> earlier;  // per particle: the particle founded before it in its cell, or -1
 
   // A tolerance below the spacing of doubles at these coordinates is no tolerance (and cells
   // of that size would overflow the 64-bit cell indices): weld exact positions only.
@@ -48,12 +51,10 @@ Weld weld_positions(const Eigen::Matrix3Xd& positions, double tolerance) {
   if (tolerance <= 0.0 || tolerance * 1e15 < reach) {
     for (int i = 0; i < n; ++i) {
       const auto p = positions.col(i);
-      auto& founders = cells[{bits(p.x()), bits(p.y()), bits(p.z())}];
-      if (founders.empty()) {
-        founders.push_back(static_cast<int>(weld.first_input.size()));
-        weld.first_input.push_back(i);
-      }
-      weld.particle_of[static_cast<std::size_t>(i)] = founders.front();
+      const auto [it, founded] = cells.try_emplace({bits(p.x()), bits(p.y()), bits(p.z())},
+                                                   static_cast<int>(weld.first_input.size()));
+      if (founded) weld.first_input.push_back(i);
+      weld.particle_of[static_cast<std::size_t>(i)] = it->second;
     }
     return weld;
   }
@@ -73,7 +74,8 @@ Weld weld_positions(const Eigen::Matrix3Xd& positions, double tolerance) {
         for (std::int64_t dz = -1; dz <= 1; ++dz) {
           const auto it = cells.find({cell[0] + dx, cell[1] + dy, cell[2] + dz});
           if (it == cells.end()) continue;
-          for (const int particle : it->second) {
+          for (int particle = it->second; particle >= 0;
+               particle = earlier[static_cast<std::size_t>(particle)]) {
             const int founder = weld.first_input[static_cast<std::size_t>(particle)];
             if ((positions.col(founder) - p).squaredNorm() <= tol2 &&
                 (found < 0 || particle < found)) {
@@ -86,7 +88,9 @@ Weld weld_positions(const Eigen::Matrix3Xd& positions, double tolerance) {
     if (found < 0) {
       found = static_cast<int>(weld.first_input.size());
       weld.first_input.push_back(i);
-      cells[cell].push_back(found);
+      const auto it = cells.try_emplace(cell, -1).first;
+      earlier.push_back(it->second);
+      it->second = found;
     }
     weld.particle_of[static_cast<std::size_t>(i)] = found;
   }
