@@ -1,6 +1,7 @@
 #include "run_command.hpp"
 
 #include <fmt/format.h>
+#include <malloc.h>
 #include <signal.h>
 #include <CLI/CLI.hpp>
 #include <array>
@@ -434,6 +435,10 @@ Prepared prepare(const RunOptions& options, bool warn) {
   try {
     p.scene =
         std::make_shared<scene::Scene>(scene::load_scene(options.scene, run_overrides(options)));
+    // Loading a mesh makes and frees hundreds of thousands of small blocks (assimp's faces, the
+    // weld's cells); the pages they leave free between live blocks stay resident until glibc is
+    // asked to return them (2 MB of a 256² cloth's run, 42.0 -> 39.8 MB resident).
+    malloc_trim(0);
     p.scene->settings.threads = engine_threads(options.threads);
     // No non-finite number reaches an output, whatever the guard settings (README.md, "The
     // command line"): with the scene's guard off, its bounds and energy-growth checks stay off
