@@ -36,6 +36,7 @@ add_library(ressort_engine
   src/integrators/heun.cpp
   src/integrators/rk4.cpp
   src/integrators/conjugate_gradient.cpp
+  src/integrators/multigrid.cpp
   src/integrators/implicit_euler.cpp
   src/integrators/implicit_supports.cpp
   src/integrators/fast_mass_spring.cpp

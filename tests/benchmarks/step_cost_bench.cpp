@@ -148,7 +148,7 @@ void BM_HandLoop(benchmark::State& st) {
 }
 
 // Implicit Euler at h = 1/240 s; solver 0: CG + Jacobi, 1: CG + incomplete Cholesky, 2: direct
-// LDLᵀ (SolverSettings::method).
+// LDLᵀ, 3: CG + multigrid (SolverSettings::method).
 void BM_Implicit(benchmark::State& st) {
   World world =
       hanging_cloth(static_cast<int>(st.range(0)), Integrator::implicit_euler, 1.0 / 240.0, true,
@@ -224,12 +224,14 @@ BENCHMARK(BM_HandLoop)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Implicit)
     ->ArgNames({"n", "threads", "solver"})
-    ->ArgsProduct({{32, 64, 128}, {1}, {0, 1, 2}})
+    ->ArgsProduct({{32, 64, 128}, {1}, {0, 1, 2, 3}})
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Implicit)  // the default solver only at 256² (3 s a step)
+BENCHMARK(BM_Implicit)  // the default solver and multigrid only at 256² and 512² (2-9 s a step)
     ->ArgNames({"n", "threads", "solver"})
     ->Args({256, 1, 0})
     ->Args({256, 2, 0})
+    ->Args({256, 1, 3})
+    ->Args({512, 1, 3})  // multigrid only: Jacobi's CG stops at max_iterations (1000) there
     ->Iterations(2)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastMassSpring)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "integrators/conjugate_gradient.hpp"
+#include "integrators/multigrid.hpp"
 #include "parallel.hpp"
 
 namespace ressort {
@@ -178,6 +179,68 @@ TEST(ConjugateGradient, SolvesAreTheSameOnEveryThreadCountAndMatchEigen) {
       }
     }
   }
+}
+
+// The system of a stiff n×n grid of particles: A = m I + κ L ⊗ I₃, L the grid's graph Laplacian
+// with diagonal neighbours (a cloth's structural and shear springs, isotropic), lower triangle
+// in implicit Euler's layout (full diagonal blocks). κ/m = 300: the h² k / m of the 128² hanging
+// cloth at h = 1/240 s, where Jacobi's iterations double with the side.
+Eigen::SparseMatrix<double> stiff_grid(int n) {
+  std::vector<Eigen::Triplet<double>> entries;
+  const double m = 1.0, kappa = 300.0;
+  auto id = [n](int a, int b) { return a * n + b; };
+  std::vector<double> degree(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0.0);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      const int neighbours[4][2] = {{a, b + 1}, {a + 1, b}, {a + 1, b + 1}, {a + 1, b - 1}};
+      for (const auto& q : neighbours) {
+        if (q[0] >= n || q[1] < 0 || q[1] >= n) continue;
+        const int i = id(a, b), j = id(q[0], q[1]);
+        const int lo = std::min(i, j), hi = std::max(i, j);
+        for (int d = 0; d < 3; ++d) entries.emplace_back(3 * hi + d, 3 * lo + d, -kappa);
+        degree[static_cast<std::size_t>(i)] += kappa;
+        degree[static_cast<std::size_t>(j)] += kappa;
+      }
+    }
+  for (int i = 0; i < n * n; ++i)
+    for (int p = 0; p < 3; ++p)
+      for (int q = 0; q < 3; ++q)
+        entries.emplace_back(3 * i + p, 3 * i + q,
+                             p == q ? m + degree[static_cast<std::size_t>(i)] : 0.0);
+  Eigen::SparseMatrix<double> A(3 * n * n, 3 * n * n);
+  A.setFromTriplets(entries.begin(), entries.end());
+  A.makeCompressed();
+  return A;
+}
+
+// Multigrid-preconditioned CG (integrators/multigrid.hpp) reaches the direct solution, and its
+// iterations barely grow when the grid's side doubles, where Jacobi's double (the point of it:
+// engine/README.md §16).
+TEST(Multigrid, IterationsBarelyGrowWithTheGrid) {
+  int jacobi_iterations[2] = {0, 0}, multigrid_iterations[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::SparseMatrix<double> A = stiff_grid(k == 0 ? 32 : 64);
+    const Eigen::VectorXd b = random_vector(A.rows(), 11);
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> direct(A);
+    const Eigen::VectorXd exact = direct.solve(b);
+    ConjugateGradient cg(A);
+    Multigrid multigrid;
+    multigrid.compute(A);
+    EXPECT_GE(multigrid.levels(), 3);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const CgResult with =
+        cg.solve(A, b, x, 1e-10, 2000, 1,
+                 [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { multigrid.apply(r, z); });
+    EXPECT_TRUE(with.converged);
+    // κ(A) ≤ 1 + 16 κ/m (Gershgorin) ≈ 4.8e3: |x − x*| ≤ κ · 1e-10 · |x*| < 1e-6 |x*|.
+    EXPECT_LT((x - exact).norm(), 1e-6 * exact.norm());
+    multigrid_iterations[k] = with.iterations;
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(A.rows());
+    jacobi_iterations[k] = cg.solve(A, b, y, 1e-10, 2000, 1).iterations;
+  }
+  EXPECT_GT(jacobi_iterations[1], 1.7 * jacobi_iterations[0]);
+  EXPECT_LT(multigrid_iterations[1], 1.4 * multigrid_iterations[0]);
+  EXPECT_LT(4 * multigrid_iterations[1], jacobi_iterations[1]);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// Implicit Euler's three linear solvers (SolverSettings::method, engine/README.md §16) solve the
-// same system: CG with Jacobi or incomplete-Cholesky preconditioning, and sparse direct LDLᵀ.
+// Implicit Euler's four linear solvers (SolverSettings::method, engine/README.md §16) solve the
+// same system: CG with Jacobi, incomplete-Cholesky or multigrid preconditioning, and sparse
+// direct LDLᵀ.
 #include <gtest/gtest.h>
 
 #include "networks.hpp"
@@ -35,10 +36,12 @@ TEST(ImplicitSolvers, EveryMethodGivesTheSameSteps) {
     World jacobi = cloth(LinearSolver::cg_jacobi, floor);
     World ic = cloth(LinearSolver::cg_incomplete_cholesky, floor);
     World direct = cloth(LinearSolver::direct_ldlt, floor);
+    World multigrid = cloth(LinearSolver::cg_multigrid, floor);
     for (int n = 0; n < 48; ++n) {
       ASSERT_TRUE(jacobi.step().ok());
       ASSERT_TRUE(ic.step().ok());
       ASSERT_TRUE(direct.step().ok());
+      ASSERT_TRUE(multigrid.step().ok());
     }
     EXPECT_GT(
         (jacobi.state().x - cloth(LinearSolver::cg_jacobi, floor).state().x).cwiseAbs().maxCoeff(),
@@ -48,11 +51,15 @@ TEST(ImplicitSolvers, EveryMethodGivesTheSameSteps) {
     }
     EXPECT_LT((ic.state().x - jacobi.state().x).cwiseAbs().maxCoeff(), 1e-11) << floor;
     EXPECT_LT((direct.state().x - jacobi.state().x).cwiseAbs().maxCoeff(), 1e-11) << floor;
+    EXPECT_LT((multigrid.state().x - jacobi.state().x).cwiseAbs().maxCoeff(), 1e-11) << floor;
     // The direct solve iterates zero times and meets the tolerance; the preconditioners differ.
     EXPECT_EQ(direct.solver_stats().total_iterations, 0);
     EXPECT_EQ(direct.solver_stats().unconverged, 0);
     EXPECT_EQ(jacobi.solver_stats().unconverged, 0);
     EXPECT_LT(ic.solver_stats().total_iterations, jacobi.solver_stats().total_iterations);
+    EXPECT_EQ(multigrid.solver_stats().unconverged, 0);
+    EXPECT_LT(multigrid.solver_stats().total_iterations, jacobi.solver_stats().total_iterations)
+        << jacobi.solver_stats().total_iterations;
   }
 }
 

@@ -32,6 +32,10 @@ enum class LinearSolver {
   /// Sparse direct LDLᵀ (Eigen's SimplicialLDLT): the ordering and symbolic analysis done once
   /// per body, the numeric factorization every step; exact to round-off, no iteration count.
   direct_ldlt,
+  /// Conjugate gradients preconditioned by a smoothed-aggregation multigrid V-cycle (aggregates
+  /// made once per body, coarse operators every step), warm-started: iterations nearly
+  /// independent of the particle count, for large bodies.
+  cg_multigrid,
 };
 
 /// Settings of the solves of the implicit schemes (implicit Euler's linear solve, fast

@@ -118,6 +118,10 @@ void ImplicitEuler::solve(const Eigen::VectorXd& rhs, const SolverSettings& sett
       iterate(
           [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = incomplete_cholesky_.solve(r); });
       return;
+    case LinearSolver::cg_multigrid:
+      multigrid_.compute(A_);
+      iterate([&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { multigrid_.apply(r, z); });
+      return;
     case LinearSolver::direct_ldlt: {
       // The pattern never changes (solve_constrained rewrites values only): order once.
       if (!analyzed_) ldlt_.analyzePattern(A_);

@@ -17,6 +17,7 @@
 #include "contacts/contact_solver.hpp"
 #include "dynamics.hpp"
 #include "integrators/conjugate_gradient.hpp"
+#include "integrators/multigrid.hpp"
 #include "ressort/state.hpp"
 #include "ressort/world.hpp"
 
@@ -112,6 +113,7 @@ class ImplicitEuler {
   // A_ holds its lower triangle (A is symmetric): every solver reads that half. CG is
   // conjugate_gradient.hpp's (Jacobi or incomplete Cholesky), on the body's threads.
   ConjugateGradient cg_;
+  Multigrid multigrid_;
   Eigen::IncompleteCholesky<double, Eigen::Lower> incomplete_cholesky_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt_;
   bool analyzed_ = false;        // ldlt_'s ordering and symbolic factorization of A_'s pattern

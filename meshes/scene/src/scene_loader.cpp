@@ -218,12 +218,15 @@ void read_settings(const JsonNode& root, WorldSettings& settings) {
                           "the implicit schemes' solve settings");
     if (const auto method = solver->optional_member("method")) {
       constexpr std::string_view fix =
-          "\"cg-jacobi\" (default), \"cg-incomplete-cholesky\" or \"direct-ldlt\"";
+          "\"cg-jacobi\" (default), \"cg-incomplete-cholesky\", \"cg-multigrid\" or "
+          "\"direct-ldlt\"";
       const std::string m = method->string(fix);
       if (m == "cg-jacobi") {
         settings.solver.method = LinearSolver::cg_jacobi;
       } else if (m == "cg-incomplete-cholesky") {
         settings.solver.method = LinearSolver::cg_incomplete_cholesky;
+      } else if (m == "cg-multigrid") {
+        settings.solver.method = LinearSolver::cg_multigrid;
       } else if (m == "direct-ldlt") {
         settings.solver.method = LinearSolver::direct_ldlt;
       } else {
