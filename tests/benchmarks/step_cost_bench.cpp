@@ -153,9 +153,15 @@ void BM_Implicit(benchmark::State& st) {
   World world =
       hanging_cloth(static_cast<int>(st.range(0)), Integrator::implicit_euler, 1.0 / 240.0, true,
                     static_cast<int>(st.range(1)), static_cast<LinearSolver>(st.range(2)));
+  // One step before timing: the matrix pattern (and multigrid's aggregates, the direct solver's
+  // ordering) are made once per body, in its first step.
+  if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
+  const SolverStats first = world.solver_stats();
   for (auto _ : st)
     if (!world.step().ok()) st.SkipWithError(world.status().message().c_str());
-  const SolverStats& s = world.solver_stats();
+  SolverStats s = world.solver_stats();
+  s.solves -= first.solves;
+  s.total_iterations -= first.total_iterations;
   if (s.solves > 0 && world.settings().solver.method != LinearSolver::direct_ldlt)
     st.counters["cg_iterations"] =
         static_cast<double>(s.total_iterations) / static_cast<double>(s.solves);
@@ -231,6 +237,7 @@ BENCHMARK(BM_Implicit)  // the default solver and multigrid only at 256² and 51
     ->Args({256, 1, 0})
     ->Args({256, 2, 0})
     ->Args({256, 1, 3})
+    ->Args({256, 2, 3})
     ->Args({512, 1, 3})  // multigrid only: Jacobi's CG stops at max_iterations (1000) there
     ->Iterations(2)
     ->Unit(benchmark::kMillisecond);

@@ -225,7 +225,7 @@ TEST(Multigrid, IterationsBarelyGrowWithTheGrid) {
     const Eigen::VectorXd exact = direct.solve(b);
     ConjugateGradient cg(A);
     Multigrid multigrid;
-    multigrid.compute(A);
+    multigrid.compute(A, 1);
     EXPECT_GE(multigrid.levels(), 3);
     Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
     const CgResult with =
@@ -241,6 +241,29 @@ TEST(Multigrid, IterationsBarelyGrowWithTheGrid) {
   EXPECT_GT(jacobi_iterations[1], 1.7 * jacobi_iterations[0]);
   EXPECT_LT(multigrid_iterations[1], 1.4 * multigrid_iterations[0]);
   EXPECT_LT(4 * multigrid_iterations[1], jacobi_iterations[1]);
+}
+
+// Its products are ConjugateGradient's chunked ones and everything else runs in a fixed order:
+// on a grid of two chunks (72² particles) a solve is the same bits on 1, 2 and 3 threads.
+TEST(Multigrid, SolvesAreTheSameOnEveryThreadCount) {
+  const Eigen::SparseMatrix<double> A = stiff_grid(72);
+  const Eigen::VectorXd b = random_vector(A.rows(), 12);
+  Eigen::VectorXd first;
+  for (int threads : {1, 2, 3}) {
+    ConjugateGradient cg(A);
+    Multigrid multigrid;
+    multigrid.compute(A, threads);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const CgResult r =
+        cg.solve(A, b, x, 1e-10, 2000, threads,
+                 [&](const Eigen::VectorXd& q, Eigen::VectorXd& z) { multigrid.apply(q, z); });
+    EXPECT_TRUE(r.converged);
+    if (threads == 1) {
+      first = x;
+    } else {
+      EXPECT_TRUE(same_bits(x, first)) << threads << " threads";
+    }
+  }
 }
 
 }  // namespace

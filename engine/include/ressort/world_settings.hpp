@@ -32,9 +32,9 @@ enum class LinearSolver {
   /// Sparse direct LDLᵀ (Eigen's SimplicialLDLT): the ordering and symbolic analysis done once
   /// per body, the numeric factorization every step; exact to round-off, no iteration count.
   direct_ldlt,
-  /// Conjugate gradients preconditioned by a smoothed-aggregation multigrid V-cycle (aggregates
-  /// made once per body, coarse operators every step), warm-started: iterations nearly
-  /// independent of the particle count, for large bodies.
+  /// Conjugate gradients preconditioned by an aggregation multigrid V-cycle (aggregates and
+  /// coarse patterns made once per body, coarse values every step), warm-started: iterations
+  /// growing slowly with the particle count; faster than Jacobi from about 64² particles.
   cg_multigrid,
 };
 

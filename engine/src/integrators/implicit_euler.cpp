@@ -119,7 +119,7 @@ void ImplicitEuler::solve(const Eigen::VectorXd& rhs, const SolverSettings& sett
           [&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { z = incomplete_cholesky_.solve(r); });
       return;
     case LinearSolver::cg_multigrid:
-      multigrid_.compute(A_);
+      multigrid_.compute(A_, dyn_.threads());
       iterate([&](const Eigen::VectorXd& r, Eigen::VectorXd& z) { multigrid_.apply(r, z); });
       return;
     case LinearSolver::direct_ldlt: {

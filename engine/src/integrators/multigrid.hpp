@@ -1,21 +1,29 @@
 #pragma once
-// A smoothed-aggregation algebraic multigrid V-cycle as conjugate gradients' preconditioner
-// (Vaněk, Mandel & Brezina 1996, "Algebraic multigrid by smoothed aggregation for second and
-// fourth order elliptic problems"; engine/README.md §16). Jacobi-preconditioned CG needs
-// iterations in proportion to a cloth's side (its condition number grows with the particle
-// count); a V-cycle smooths the fast error components on each level and hands the slow ones to a
-// coarser copy of the system, so the iteration count stays nearly constant as the cloth grows.
+// An aggregation multigrid V-cycle as conjugate gradients' preconditioner (engine/README.md §16;
+// aggregation as in Vaněk, Mandel & Brezina 1996, "Algebraic multigrid by smoothed aggregation
+// for second and fourth order elliptic problems", without the prolongator smoothing).
+// Jacobi-preconditioned CG needs iterations in proportion to a cloth's side (its condition
+// number grows with the particle count); a V-cycle damps the fast error components on each
+// level and hands the slow ones to a coarser copy of the system, so the iteration count grows
+// slowly as the cloth grows.
 //
-// Unknowns come in particles of three coordinates: particles are aggregated on the matrix's
-// block graph (once per pattern), each aggregate's three translations are its coarse unknowns,
-// the tentative prolongator is smoothed by one damped-Jacobi step, and each coarse matrix is
-// the Galerkin product Pᵀ A P (every step: A's values change). The coarsest level is factored
-// (Eigen's SimplicialLDLT). Damped Jacobi before and after the coarse correction keeps the
-// V-cycle symmetric positive definite, as CG needs.
+// Unknowns come in particles of three coordinates. Particles are aggregated on the matrix's
+// block graph, each aggregate's three translations are its coarse unknowns, and each coarse
+// matrix is the sum of its aggregates' blocks (Pᵀ A P for the piecewise-constant P): the
+// aggregates, the coarse patterns and where each fine entry adds are made once per pattern, so
+// a step only re-adds values. Every level is stored like implicit Euler's matrix (lower triangle,
+// full 3×3 blocks) and multiplied by ConjugateGradient::multiply (chunked, on the body's
+// threads, the same bits on every count). The coarsest level is factored (SimplicialLDLT).
+// Damped Jacobi before and after each coarse correction keeps the cycle symmetric positive
+// definite, as CG needs.
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <deque>
+#include <memory>
 #include <vector>
+
+#include "integrators/conjugate_gradient.hpp"
 
 namespace ressort {
 
@@ -23,10 +31,11 @@ class Multigrid {
  public:
   using Matrix = Eigen::SparseMatrix<double>;
 
-  /// Builds the hierarchy for A (the lower triangle of a symmetric positive-definite matrix of
-  /// 3·n unknowns, particle i's coordinates 3i, 3i+1, 3i+2). The aggregates are made on the
-  /// first call and kept while A's pattern is the same; the operators are rebuilt every call.
-  void compute(const Matrix& A);
+  /// Builds the hierarchy for A: the lower triangle of a symmetric positive-definite matrix of
+  /// 3·n unknowns (particle i's coordinates 3i, 3i+1, 3i+2), compressed, with every diagonal
+  /// 3×3 block stored. A is read again by apply() and must outlive it. The aggregates and
+  /// patterns are made on the first call and kept while A's pattern is the same.
+  void compute(const Matrix& A, int threads);
 
   /// z = V-cycle(r): an approximation of A⁻¹ r, symmetric positive definite in r.
   void apply(const Eigen::VectorXd& r, Eigen::VectorXd& z);
@@ -36,21 +45,22 @@ class Multigrid {
 
  private:
   struct Level {
-    Matrix A;                          // full symmetric matrix of this level
-    Eigen::VectorXd inverse_diagonal;  // 1 / A_ii
-    std::vector<int> aggregate;        // per particle of this level: its coarse particle
-    int coarse = 0;                    // particles of the next level
-    Matrix P, R;                       // prolongator (fine × coarse unknowns), its transpose
-    double omega = 0.0;                // damped Jacobi's weight, 1 / ρ(D⁻¹A) estimate
-    Eigen::VectorXd r;                 // the cycle's residual
+    const Matrix* A = nullptr;  // this level's matrix (the input's, or `coarse` above)
+    std::unique_ptr<ConjugateGradient> product;  // its chunked product
+    Eigen::VectorXd inverse_diagonal;            // 1 / A_ii
+    double omega = 0.0;          // damped Jacobi's weight, 4 / (3 ρ(D⁻¹A)) bound
+    std::vector<int> aggregate;  // per particle: its coarse particle
+    std::vector<int> target;     // per stored entry of A: the coarse entry it adds to
+    std::vector<char> twice;     // ... and whether it adds twice (both of a pair's halves)
+    Eigen::VectorXd r, t;        // the cycle's residual and work vector
   };
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
   std::vector<Level> levels_;
-  Matrix coarsest_;
-  Eigen::SimplicialLDLT<Matrix> direct_;
-  bool analyzed_ = false;
-  Eigen::Index pattern_size_ = -1;  // nonzeros of the A the aggregates were made for
+  std::deque<Matrix> coarse_;  // coarse_[l]: the matrix of level l + 1 (stable addresses)
+  Eigen::SimplicialLDLT<Matrix, Eigen::Lower> direct_;
+  int threads_ = 1;
+  Eigen::Index pattern_size_ = -1;  // nonzeros of the A the hierarchy was made for
 };
 
 }  // namespace ressort
