@@ -138,8 +138,9 @@ void ConjugateGradient::product(const Matrix& A, Eigen::VectorXd& p, Eigen::Vect
   // (in a 3×3 block column, row by row the three columns' terms in column order: the same sums).
   for_each_chunk(n_, threads, [&](Eigen::Index c, Eigen::Index c0, Eigen::Index c1) {
     before_below(c0, c1);
-    double* buffer = below_.data() + below_first_[static_cast<std::size_t>(c)] - c1;
-    std::fill(buffer + c1, buffer + below_end_[static_cast<std::size_t>(c)], 0.0);
+    // buffer[i − c1] is row i (indices, not a pointer before the array: below_ may be empty).
+    double* buffer = below_.data() + below_first_[static_cast<std::size_t>(c)];
+    std::fill(buffer, buffer + (below_end_[static_cast<std::size_t>(c)] - c1), 0.0);
     if (blocked_) {
       for (Eigen::Index j = c0; j < c1; j += 3) {
         const Eigen::Index k0 = past_chunk_[static_cast<std::size_t>(j)];
@@ -149,11 +150,11 @@ void ConjugateGradient::product(const Matrix& A, Eigen::VectorXd& p, Eigen::Vect
         const double* v2 = value + past_chunk_[static_cast<std::size_t>(j) + 2];
         const double p0 = p[j], p1 = p[j + 1], p2 = p[j + 2];
         for (Eigen::Index m = 0; m < count; ++m) {
-          double t = buffer[inner[k0 + m]];
+          double t = buffer[inner[k0 + m] - c1];
           t += v0[m] * p0;
           t += v1[m] * p1;
           t += v2[m] * p2;
-          buffer[inner[k0 + m]] = t;
+          buffer[inner[k0 + m] - c1] = t;
         }
       }
       return;
@@ -161,7 +162,7 @@ void ConjugateGradient::product(const Matrix& A, Eigen::VectorXd& p, Eigen::Vect
     for (Eigen::Index j = c0; j < c1; ++j) {
       const double pj = p[j];
       for (int k = past_chunk_[static_cast<std::size_t>(j)]; k < outer[j + 1]; ++k)
-        buffer[inner[k]] += value[k] * pj;
+        buffer[inner[k] - c1] += value[k] * pj;
     }
   });
   // Within: Eigen's loop (sparse_selfadjoint_time_dense_product) over the chunk's columns, its
@@ -174,8 +175,8 @@ void ConjugateGradient::product(const Matrix& A, Eigen::VectorXd& p, Eigen::Vect
     for (Eigen::Index e = 0; e < c; ++e) {
       const Eigen::Index end = std::min(c1, below_end_[static_cast<std::size_t>(e)]);
       const Eigen::Index e1 = (e + 1) * kSize;
-      const double* buffer = below_.data() + below_first_[static_cast<std::size_t>(e)] - e1;
-      for (Eigen::Index i = c0; i < end; ++i) out[i] += buffer[i];
+      const double* buffer = below_.data() + below_first_[static_cast<std::size_t>(e)];
+      for (Eigen::Index i = c0; i < end; ++i) out[i] += buffer[i - e1];
     }
     if (blocked_) {
       for (Eigen::Index j = c0; j < c1; j += 3) within_block(outer, inner, value, in, out, j);
