@@ -55,9 +55,16 @@ struct BodyDef {
 /// when `masses` is empty), pins, springs, drag, gravitation and constant loads; no gravity (the
 /// world's) and no colliders (the world's). Call check_body first: `def` must be valid.
 Model to_model(const BodyDef& def);
+/// The same, taking `def`'s masses, springs and constant loads instead of copying them (its
+/// positions and velocities stay, for an initial_state(BodyDef&&) after it: def.size() is read
+/// from the positions).
+Model to_model(BodyDef&& def);
 
 /// The body's state at t = 0: its positions, and its velocities or rest.
 State initial_state(const BodyDef& def);
+/// The same, taking `def`'s positions and velocities instead of copying them (the rest stays,
+/// for to_model).
+State initial_state(BodyDef&& def);
 
 /// A collider definition: its shape in its own frame, its surface and its motion. The world
 /// places it by a pose (World::set_collider_pose), the identity when it is added, and moves it

@@ -127,7 +127,7 @@ void ConjugateGradient::within_block(const int* outer, const int* inner, const d
 }
 
 template <class BeforeBelow, class AfterWithin>
-void ConjugateGradient::product(const Matrix& A, Eigen::VectorXd& p, Eigen::VectorXd& y,
+void ConjugateGradient::product(const Matrix& A, const Eigen::VectorXd& p, Eigen::VectorXd& y,
                                 int threads, BeforeBelow&& before_below,
                                 AfterWithin&& after_within) {
   const int* outer = A.outerIndexPtr();
@@ -204,9 +204,8 @@ void ConjugateGradient::product(const Matrix& A, Eigen::VectorXd& p, Eigen::Vect
 
 void ConjugateGradient::multiply(const Matrix& A, const Eigen::VectorXd& p, Eigen::VectorXd& y,
                                  int threads) {
-  // product() may update p chunk by chunk; here it only reads it.
   product(
-      A, const_cast<Eigen::VectorXd&>(p), y, threads, [](Eigen::Index, Eigen::Index) {},
+      A, p, y, threads, [](Eigen::Index, Eigen::Index) {},
       [](Eigen::Index, Eigen::Index, Eigen::Index) {});
 }
 
@@ -296,16 +295,8 @@ CgResult ConjugateGradient::solve(const Matrix& A, const Eigen::VectorXd& b, Eig
       }
       s1_[static_cast<std::size_t>(c)] = ordered_dot(r_.data(), r_.data(), c0, c1);
       if (!jacobi) return;
-      double s[4] = {0.0, 0.0, 0.0, 0.0};
-      Eigen::Index j = c0;
-      for (; j + 4 <= c1; j += 4) {
-        for (int k = 0; k < 4; ++k) {
-          const double z = inverse_diagonal_[j + k] * r_[j + k];
-          s[k] += r_[j + k] * z;
-        }
-      }
-      for (int k = 0; j < c1; ++j, ++k) s[k] += r_[j] * (inverse_diagonal_[j] * r_[j]);
-      s2_[static_cast<std::size_t>(c)] = (s[0] + s[1]) + (s[2] + s[3]);
+      s2_[static_cast<std::size_t>(c)] = ordered_sum(
+          c0, c1, [&](Eigen::Index j) { return r_[j] * (inverse_diagonal_[j] * r_[j]); });
     });
     r2 = sum(s1_);
     if (r2 < threshold) break;

@@ -15,17 +15,23 @@
 
 namespace ressort {
 
-/// Σ a_i b_i over [begin, end) in four interleaved partial sums (i − begin mod 4) added as
+/// Σ term(i) over [begin, end) in four interleaved partial sums (i − begin mod 4) added as
 /// (s0 + s1) + (s2 + s3): the same bits on every build, and four independent chains the
 /// compiler may keep in one register.
-inline double ordered_dot(const double* a, const double* b, Eigen::Index begin, Eigen::Index end) {
+template <class Term>
+double ordered_sum(Eigen::Index begin, Eigen::Index end, Term&& term) {
   double s[4] = {0.0, 0.0, 0.0, 0.0};
   Eigen::Index i = begin;
   for (; i + 4 <= end; i += 4) {
-    for (int k = 0; k < 4; ++k) s[k] += a[i + k] * b[i + k];
+    for (int k = 0; k < 4; ++k) s[k] += term(i + k);
   }
-  for (int k = 0; i < end; ++i, ++k) s[k] += a[i] * b[i];
+  for (int k = 0; i < end; ++i, ++k) s[k] += term(i);
   return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+/// Σ a_i b_i over [begin, end), as ordered_sum adds.
+inline double ordered_dot(const double* a, const double* b, Eigen::Index begin, Eigen::Index end) {
+  return ordered_sum(begin, end, [&](Eigen::Index i) { return a[i] * b[i]; });
 }
 
 /// What a solve did: iterations taken and the relative residual |A x − b| / |b| reached.
@@ -69,7 +75,7 @@ class ConjugateGradient {
   // them (in chunk order), then scatters and gathers within its columns as Eigen's product
   // does. `before_below` runs on a chunk's columns just before it scatters them (p's update).
   template <class BeforeBelow, class AfterWithin>
-  void product(const Matrix& A, Eigen::VectorXd& p, Eigen::VectorXd& y, int threads,
+  void product(const Matrix& A, const Eigen::VectorXd& p, Eigen::VectorXd& y, int threads,
                BeforeBelow&& before_below, AfterWithin&& after_within);
   void within_block(const int* outer, const int* inner, const double* value, const double* in,
                     double* out, Eigen::Index j) const;

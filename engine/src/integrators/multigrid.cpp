@@ -144,9 +144,10 @@ void Multigrid::compute(const Matrix& fine, int threads) {
           level.twice.push_back(e.twice ? 1 : 0);
         }
       level.A = A;
-      level.product = std::make_unique<ConjugateGradient>(*A);
-      level.r.resize(A->cols());
+      level.product = ConjugateGradient(*A);
       level.t.resize(A->cols());
+      level.coarse_b.resize(3 * static_cast<Eigen::Index>(count));
+      level.coarse_x.resize(3 * static_cast<Eigen::Index>(count));
       coarse_.push_back(std::move(Ac));
       levels_.push_back(std::move(level));
       A = &coarse_.back();
@@ -159,7 +160,8 @@ void Multigrid::compute(const Matrix& fine, int threads) {
     Level& level = levels_[l];
     if (l == 0) level.A = &fine;
     const Matrix& A = *level.A;
-    Eigen::VectorXd row = Eigen::VectorXd::Zero(A.cols());  // Σ_j |a_ij| over the full row
+    Eigen::VectorXd& row = level.t;  // Σ_j |a_ij| over the full row
+    row.setZero();
     level.inverse_diagonal.resize(A.cols());
     const double* value = A.valuePtr();
     double* coarse = coarse_[l].valuePtr();
@@ -195,23 +197,24 @@ void Multigrid::cycle(std::size_t l, const Eigen::VectorXd& b, Eigen::VectorXd& 
   // Pre-smoothing from x = 0, the coarse correction of the residual, post-smoothing.
   x = w * level.inverse_diagonal.cwiseProduct(b);
   for (int s = 1; s < kSweeps; ++s) {
-    level.product->multiply(*level.A, x, level.t, threads_);
+    level.product.multiply(*level.A, x, level.t, threads_);
     x += w * level.inverse_diagonal.cwiseProduct(b - level.t);
   }
-  level.product->multiply(*level.A, x, level.t, threads_);
-  level.r = b - level.t;
-  const Eigen::Index coarse_n = 3 * static_cast<Eigen::Index>(coarse_[l].cols() / 3);
-  Eigen::VectorXd coarse_b = Eigen::VectorXd::Zero(coarse_n);
-  for (std::size_t i = 0; i < level.aggregate.size(); ++i)
-    coarse_b.segment<3>(3 * level.aggregate[i]) +=
-        level.r.segment<3>(3 * static_cast<Eigen::Index>(i));
-  Eigen::VectorXd coarse_x;
-  cycle(l + 1, coarse_b, coarse_x);
+  // The residual b − A x summed over each aggregate, the coarse solve, and its correction spread
+  // back (work vectors sized with the hierarchy: nothing is allocated per cycle).
+  level.product.multiply(*level.A, x, level.t, threads_);
+  level.coarse_b.setZero();
+  for (std::size_t i = 0; i < level.aggregate.size(); ++i) {
+    const Eigen::Index fine = 3 * static_cast<Eigen::Index>(i);
+    level.coarse_b.segment<3>(3 * level.aggregate[i]) +=
+        b.segment<3>(fine) - level.t.segment<3>(fine);
+  }
+  cycle(l + 1, level.coarse_b, level.coarse_x);
   for (std::size_t i = 0; i < level.aggregate.size(); ++i)
     x.segment<3>(3 * static_cast<Eigen::Index>(i)) +=
-        kOverCorrection * coarse_x.segment<3>(3 * level.aggregate[i]);
+        kOverCorrection * level.coarse_x.segment<3>(3 * level.aggregate[i]);
   for (int s = 0; s < kSweeps; ++s) {
-    level.product->multiply(*level.A, x, level.t, threads_);
+    level.product.multiply(*level.A, x, level.t, threads_);
     x += w * level.inverse_diagonal.cwiseProduct(b - level.t);
   }
 }

@@ -20,7 +20,6 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <deque>
-#include <memory>
 #include <vector>
 
 #include "integrators/conjugate_gradient.hpp"
@@ -45,14 +44,15 @@ class Multigrid {
 
  private:
   struct Level {
-    const Matrix* A = nullptr;  // this level's matrix (the input's, or `coarse` above)
-    std::unique_ptr<ConjugateGradient> product;  // its chunked product
-    Eigen::VectorXd inverse_diagonal;            // 1 / A_ii
-    double omega = 0.0;          // damped Jacobi's weight, 4 / (3 ρ(D⁻¹A)) bound
-    std::vector<int> aggregate;  // per particle: its coarse particle
-    std::vector<int> target;     // per stored entry of A: the coarse entry it adds to
-    std::vector<char> twice;     // ... and whether it adds twice (both of a pair's halves)
-    Eigen::VectorXd r, t;        // the cycle's residual and work vector
+    const Matrix* A = nullptr;           // this level's matrix (the input's, or `coarse` above)
+    ConjugateGradient product;           // its chunked product
+    Eigen::VectorXd inverse_diagonal;    // 1 / A_ii
+    double omega = 0.0;                  // damped Jacobi's weight, 4 / (3 ρ(D⁻¹A)) bound
+    std::vector<int> aggregate;          // per particle: its coarse particle
+    std::vector<int> target;             // per stored entry of A: the coarse entry it adds to
+    std::vector<char> twice;             // ... and whether it adds twice (both of a pair's halves)
+    Eigen::VectorXd t;                   // A x in the cycle (and the row sums in compute)
+    Eigen::VectorXd coarse_b, coarse_x;  // the next level's right side and solution
   };
   void cycle(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x);
 

@@ -296,24 +296,11 @@ void join_bodies(Scene& scene) {
     first_spring += b.spring_count;
   }
   if (scene.bodies.size() == 1) {
-    // Exactly what a scene of one body gives (to_model, initial_state), moved instead of copied.
+    // Exactly what a scene of one body gives, its arrays moved instead of copied: to_model takes
+    // the masses and springs, then initial_state the positions and velocities.
     BodyDef& def = scene.bodies[0].own;
-    const int n = def.size();
-    scene.initial.x = std::move(def.positions);
-    scene.initial.v =
-        def.velocities.size() > 0 ? std::move(def.velocities) : Eigen::Matrix3Xd::Zero(3, n);
-    if (def.masses.size() > 0)
-      model.mass = std::move(def.masses);
-    else
-      model.mass = Eigen::VectorXd::Constant(n, def.total_mass / static_cast<double>(n));
-    if (!def.pins.empty()) {
-      model.pinned.assign(static_cast<std::size_t>(n), false);
-      for (const int p : def.pins) model.pinned[static_cast<std::size_t>(p)] = true;
-    }
-    model.springs = std::move(def.springs);
-    model.viscous_drag = def.viscous_drag;
-    model.gravitation = def.gravitation;
-    model.constant_forces = def.constant_forces;
+    model = to_model(std::move(def));
+    scene.initial = initial_state(std::move(def));
   } else {
     int n = 0;
     std::size_t springs = 0;
@@ -345,7 +332,6 @@ void join_bodies(Scene& scene) {
         f.particle += first;
         model.constant_forces.push_back(f);
       }
-      release_joined(b);
     }
     model.viscous_drag = scene.bodies[0].own.viscous_drag;
   }
